@@ -1,0 +1,218 @@
+//! `documentation/index.html`: what the valve is, the equations (MODEL.md sections 3-7 with the
+//! paper's equation numbers), the variable tables generated from modelDescription.xml, and the
+//! S1 scenario plots drawn from the Rust scenario runner's CSV. Self-contained: inline CSS and SVG.
+
+use crate::plot::{escape, svg_line_plot, Series, Table};
+use crate::variables::Variable;
+use std::fmt::Write as _;
+
+const EQUATIONS: &str = include_str!("../doc/equations.html");
+
+/// What the scenario section of the page shows.
+pub enum Scenario {
+    /// S1 from `scenarios s1 --csv`, with the runner's printed key figures.
+    S1 { table: Table, figures: String },
+    /// No plots, and why (shown on the page).
+    Missing(String),
+}
+
+fn variable_rows(vars: &[&Variable], with_variability: bool) -> String {
+    let mut s = String::new();
+    for v in vars {
+        let unit = if v.display_unit.is_empty() || v.display_unit == v.unit {
+            escape(&v.unit)
+        } else {
+            format!("{} (display {})", escape(&v.unit), escape(&v.display_unit))
+        };
+        let _ = write!(
+            s,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td>",
+            escape(&v.name),
+            escape(&v.value_reference),
+            if v.start.is_empty() {
+                "&ndash;".to_string()
+            } else {
+                escape(&v.start)
+            },
+            unit
+        );
+        if with_variability {
+            let _ = write!(s, "<td>{}</td>", escape(&v.variability));
+        }
+        let _ = writeln!(s, "<td>{}</td></tr>", escape(&v.description));
+    }
+    s
+}
+
+fn series(t: &[f64], y: &[f64], scale: f64, label: &str, window: (f64, f64)) -> Series {
+    let mut points: Vec<(f64, f64)> = t
+        .iter()
+        .zip(y)
+        .filter(|(t, _)| **t >= window.0 && **t <= window.1)
+        .map(|(t, y)| (*t, y * scale))
+        .collect();
+    let stride = points.len() / 3000 + 1;
+    if stride > 1 {
+        let last = points.last().copied();
+        points = points.into_iter().step_by(stride).collect();
+        points.extend(last);
+    }
+    Series {
+        label: label.into(),
+        points,
+    }
+}
+
+fn plots(table: &Table) -> Result<String, String> {
+    let col = |n: &str| {
+        table
+            .column(n)
+            .ok_or_else(|| format!("the S1 CSV has no column {n:?} (has {:?})", table.names))
+    };
+    let t = col("t")?;
+    let (p, p1, p2, x, y) = (col("P")?, col("P1")?, col("P2")?, col("x")?, col("y")?);
+    let all = (f64::MIN, f64::MAX);
+    let zoom = (0.09, 0.2);
+    let pressures = |w| {
+        vec![
+            series(t, p, 1e-5, "P", w),
+            series(t, p1, 1e-5, "P1", w),
+            series(t, p2, 1e-5, "P2", w),
+        ]
+    };
+    let mut s = String::new();
+    s.push_str(&svg_line_plot(
+        "S1: pressures",
+        "t [s]",
+        "pressure [bar]",
+        &pressures(all),
+    ));
+    s.push_str(&svg_line_plot(
+        "S1: lifts",
+        "t [s]",
+        "lift [mm]",
+        &[
+            series(t, x, 1e3, "x (main)", all),
+            series(t, y, 1e3, "y (pilot)", all),
+        ],
+    ));
+    if t.iter().filter(|v| (zoom.0..=zoom.1).contains(*v)).count() > 10 {
+        s.push_str(&svg_line_plot(
+            "S1: the closure transient, 0.09 to 0.2 s",
+            "t [s]",
+            "pressure [bar]",
+            &pressures(zoom),
+        ));
+    }
+    Ok(s)
+}
+
+/// The complete HTML page.
+pub fn page(
+    info: &[(String, String)],
+    vars: &[Variable],
+    scenario: &Scenario,
+) -> Result<String, String> {
+    let get = |k: &str| {
+        info.iter()
+            .find(|(n, _)| n == k)
+            .map(|(_, v)| v.as_str())
+            .unwrap_or("")
+    };
+    let by = |c: &str| vars.iter().filter(|v| v.causality == c).collect::<Vec<_>>();
+    let params = by("parameter");
+    let inputs = by("input");
+    let outputs = by("output");
+    let others: Vec<&Variable> = vars
+        .iter()
+        .filter(|v| !["parameter", "input", "output"].contains(&v.causality.as_str()))
+        .collect();
+
+    let mut h = String::new();
+    let _ = write!(
+        h,
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{name} &ndash; FMU documentation</title>
+<style>
+body {{ font-family: sans-serif; max-width: 60em; margin: 2em auto; padding: 0 1em; line-height: 1.45; color: #222; }}
+code, pre {{ font-family: monospace; }} pre {{ background: #f6f6f6; padding: .6em; overflow-x: auto; }}
+table {{ border-collapse: collapse; margin: .5em 0 1.2em; }} td, th {{ border: 1px solid #ccc; padding: .2em .5em; vertical-align: top; }}
+th {{ background: #eee; text-align: left; }} table.eq td:first-child {{ white-space: nowrap; color: #555; }}
+.choice {{ color: #8a5a00; font-size: 90%; }} svg {{ display: block; margin: .8em 0; max-width: 100%; height: auto; }}
+.note {{ background: #fff4e0; border-left: 4px solid #e0a030; padding: .5em 1em; }}
+</style></head><body>
+<h1>{name}</h1>
+<p>{desc}</p>
+<p>FMI {fmi} Co-Simulation FMU, model identifier <code>pilot_valve</code>, version {ver}, GUID <code>{guid}</code>.
+Binary for <code>linux64</code> only.</p>
+"#,
+        name = escape(get("modelName")),
+        desc = escape(get("description")),
+        fmi = escape(get("fmiVersion")),
+        ver = escape(get("version")),
+        guid = escape(get("guid")),
+    );
+    h.push_str(EQUATIONS);
+
+    let head = |var: bool| {
+        format!(
+            "<table><tr><th>name</th><th>value reference</th><th>start</th><th>unit</th>{}<th>description</th></tr>\n",
+            if var { "<th>variability</th>" } else { "" }
+        )
+    };
+    let _ = write!(
+        h,
+        "<h2 id=\"variables\">8. Variables</h2>\n<p>Generated from <code>modelDescription.xml</code>.</p>\n\
+         <h3>Parameters ({})</h3>\n{}{}</table>\n<h3>Inputs ({})</h3>\n{}{}</table>\n<h3>Outputs ({})</h3>\n{}{}</table>\n",
+        params.len(),
+        head(true),
+        variable_rows(&params, true),
+        inputs.len(),
+        head(false),
+        variable_rows(&inputs, false),
+        outputs.len(),
+        head(false),
+        variable_rows(&outputs, false),
+    );
+    if !others.is_empty() {
+        let _ = write!(
+            h,
+            "<h3>Other variables ({})</h3>\n{}{}</table>\n",
+            others.len(),
+            head(true),
+            variable_rows(&others, true)
+        );
+    }
+
+    h.push_str("<h2 id=\"s1\">9. Scenario S1: DCV loading and unloading</h2>\n");
+    h.push_str(
+        "<p>Rest start, <code>Qp</code> = 5e-4 m&sup3;/s (30 L/min), <code>Pt</code> = 0; the DCV \
+         closes from <code>av</code> = 2e-5 m&sup2; to 0 between t = 0.1 and 0.12 s and reopens between 1.0 and \
+         1.02 s (ramps); 0 to 1.5 s.</p>\n",
+    );
+    match scenario {
+        Scenario::S1 { table, figures } => {
+            h.push_str(
+                "<p>Computed when this FMU was packaged, by the crate's scenario runner \
+                 (<code>scenarios s1 --csv</code>: the same model and integrator as the FMU, continuous ramps).</p>\n",
+            );
+            h.push_str(&plots(table)?);
+            if !figures.trim().is_empty() {
+                let _ = write!(
+                    h,
+                    "<h3>Key figures (runner output)</h3>\n<pre>{}</pre>\n",
+                    escape(figures.trim())
+                );
+            }
+        }
+        Scenario::Missing(why) => {
+            let _ = write!(
+                h,
+                "<p class=\"note\">No scenario plots in this build: {}</p>\n",
+                escape(why)
+            );
+        }
+    }
+    h.push_str("</body></html>\n");
+    Ok(h)
+}

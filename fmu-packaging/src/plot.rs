@@ -1,0 +1,251 @@
+//! A CSV table (header of names, rows of numbers) and inline SVG line plots of its columns:
+//! no plotting crate, the page stays self-contained.
+
+use std::fmt::Write as _;
+
+/// Columns of a numeric CSV file, by header name.
+#[derive(Debug, Clone)]
+pub struct Table {
+    pub names: Vec<String>,
+    pub columns: Vec<Vec<f64>>,
+}
+
+impl Table {
+    /// Parses `t,P,...` CSV text; every row must have as many numbers as the header has names.
+    pub fn parse(text: &str) -> Result<Table, String> {
+        let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+        let header = lines.next().ok_or("empty CSV")?;
+        let names: Vec<String> = header.split(',').map(|s| s.trim().to_string()).collect();
+        let mut columns = vec![Vec::new(); names.len()];
+        for (i, line) in lines.enumerate() {
+            let cells: Vec<&str> = line.split(',').collect();
+            if cells.len() != names.len() {
+                return Err(format!(
+                    "CSV row {} has {} cells, header has {}",
+                    i + 2,
+                    cells.len(),
+                    names.len()
+                ));
+            }
+            for (col, cell) in columns.iter_mut().zip(cells) {
+                let v: f64 = cell
+                    .trim()
+                    .parse()
+                    .map_err(|_| format!("CSV row {}: not a number: {cell:?}", i + 2))?;
+                col.push(v);
+            }
+        }
+        if columns.first().map_or(true, |c| c.is_empty()) {
+            return Err("CSV has a header but no rows".into());
+        }
+        Ok(Table { names, columns })
+    }
+
+    /// The column called `name`, if any.
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| self.columns[i].as_slice())
+    }
+}
+
+/// One line of a plot: a label and (x, y) points, already in display units.
+pub struct Series {
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+}
+
+/// Round tick positions covering [lo, hi] with about `n` intervals.
+pub fn ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    if !(hi > lo) || !lo.is_finite() || !hi.is_finite() {
+        return vec![lo];
+    }
+    let raw = (hi - lo) / n.max(1) as f64;
+    let mag = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * mag);
+    let first = (lo / step).ceil() as i64;
+    let last = (hi / step).floor() as i64;
+    (first..=last).map(|k| k as f64 * step).collect()
+}
+
+fn fmt_tick(v: f64, step: f64) -> String {
+    let decimals = if step >= 1.0 {
+        0
+    } else {
+        (-step.log10()).ceil() as usize
+    };
+    let s = format!("{v:.decimals$}");
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+const COLORS: [&str; 5] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"];
+
+/// An inline `<svg>` line plot of `series` with axis labels, ticks and a legend.
+pub fn svg_line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
+    let (w, h) = (760.0, 300.0);
+    let (ml, mr, mt, mb) = (70.0, 20.0, 30.0, 45.0);
+    let pts = series.iter().flat_map(|s| s.points.iter());
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for &(x, y) in pts {
+        if x.is_finite() && y.is_finite() {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+    }
+    if !(x1 > x0) {
+        x1 = x0 + 1.0;
+    }
+    let pad = 0.05 * (y1 - y0).max(1e-12);
+    let (y0, y1) = (y0 - pad, y1 + pad);
+    let sx = |x: f64| ml + (x - x0) / (x1 - x0) * (w - ml - mr);
+    let sy = |y: f64| h - mb - (y - y0) / (y1 - y0) * (h - mt - mb);
+
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {w} {h}" width="{w}" height="{h}" font-family="sans-serif" font-size="12">"#
+    );
+    let _ = write!(s, r#"<title>{}</title>"#, escape(title));
+    let _ = write!(
+        s,
+        r##"<rect x="{ml}" y="{mt}" width="{}" height="{}" fill="#fff" stroke="#444"/>"##,
+        w - ml - mr,
+        h - mt - mb
+    );
+    let xt = ticks(x0, x1, 8);
+    let xstep = if xt.len() > 1 { xt[1] - xt[0] } else { 1.0 };
+    for &t in &xt {
+        let px = sx(t);
+        let _ = write!(
+            s,
+            r##"<line x1="{px:.1}" y1="{mt}" x2="{px:.1}" y2="{:.1}" stroke="#ddd"/><text x="{px:.1}" y="{:.1}" text-anchor="middle">{}</text>"##,
+            h - mb,
+            h - mb + 16.0,
+            fmt_tick(t, xstep)
+        );
+    }
+    let yt = ticks(y0, y1, 6);
+    let ystep = if yt.len() > 1 { yt[1] - yt[0] } else { 1.0 };
+    for &t in &yt {
+        let py = sy(t);
+        let _ = write!(
+            s,
+            r##"<line x1="{ml}" y1="{py:.1}" x2="{:.1}" y2="{py:.1}" stroke="#ddd"/><text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"##,
+            w - mr,
+            ml - 6.0,
+            py + 4.0,
+            fmt_tick(t, ystep)
+        );
+    }
+    let _ = write!(
+        s,
+        r#"<text x="{:.1}" y="18" text-anchor="middle" font-weight="bold">{}</text>"#,
+        w / 2.0,
+        escape(title)
+    );
+    let _ = write!(
+        s,
+        r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
+        (ml + w - mr) / 2.0,
+        h - 8.0,
+        escape(x_label)
+    );
+    let _ = write!(
+        s,
+        r#"<text transform="translate(16,{:.1}) rotate(-90)" text-anchor="middle">{}</text>"#,
+        (mt + h - mb) / 2.0,
+        escape(y_label)
+    );
+    for (i, ser) in series.iter().enumerate() {
+        let color = COLORS[i % COLORS.len()];
+        let mut d = String::new();
+        for &(x, y) in ser
+            .points
+            .iter()
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+        {
+            let _ = write!(d, "{:.2},{:.2} ", sx(x), sy(y));
+        }
+        let _ = write!(
+            s,
+            r#"<polyline fill="none" stroke="{color}" stroke-width="1.4" points="{}"/>"#,
+            d.trim_end()
+        );
+        let ly = mt + 16.0 + 16.0 * i as f64;
+        let lx = w - mr - 110.0;
+        let _ = write!(
+            s,
+            r#"<line x1="{lx}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="{color}" stroke-width="2"/><text x="{:.1}" y="{:.1}">{}</text>"#,
+            ly - 4.0,
+            lx + 24.0,
+            ly - 4.0,
+            lx + 30.0,
+            ly,
+            escape(&ser.label)
+        );
+    }
+    s.push_str("</svg>");
+    s
+}
+
+/// HTML/XML text escaping.
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_by_name() {
+        let t = Table::parse("t,P\n0,1\n0.5,2\n").unwrap();
+        assert_eq!(t.column("P").unwrap(), &[1.0, 2.0]);
+        assert!(t.column("Q").is_none());
+        assert!(Table::parse("t,P\n0,1,2\n").is_err());
+        assert!(Table::parse("t,P\n0,x\n").is_err());
+        assert!(Table::parse("t,P\n").is_err());
+    }
+
+    #[test]
+    fn ticks_are_round_and_inside() {
+        let t = ticks(0.0, 1.5, 8);
+        assert_eq!(t.first().copied(), Some(0.0));
+        assert!((t[1] - 0.2).abs() < 1e-12, "{t:?}");
+        assert!(t.iter().all(|v| (0.0..=1.5).contains(v)));
+        let t = ticks(-0.65, 137.0, 6);
+        assert!(t.iter().all(|v| (-0.65..=137.0).contains(v)), "{t:?}");
+    }
+
+    #[test]
+    fn svg_has_one_polyline_per_series() {
+        let s = [
+            Series {
+                label: "P".into(),
+                points: vec![(0.0, 1.0), (1.0, 2.0)],
+            },
+            Series {
+                label: "P1 <".into(),
+                points: vec![(0.0, 0.5), (1.0, f64::NAN)],
+            },
+        ];
+        let svg = svg_line_plot("S1", "t [s]", "p [bar]", &s);
+        assert_eq!(svg.matches("<polyline").count(), 2);
+        assert!(svg.contains("P1 &lt;"));
+        assert!(svg.starts_with("<svg") && svg.ends_with("</svg>"));
+    }
+}

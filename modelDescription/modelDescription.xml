@@ -1,0 +1,491 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  pilot_valve: the hand-kept FMI 2.0 model description (the contract of the FMU).
+  The model is ../shared/MODEL.md (O. Gad, ASME J. Dyn. Sys., Meas., Control 135(1) 011011,
+  2013); equation numbers (n) are the paper's. build.rs reads this file, generates the
+  value-reference table of src/fmu/ and fails the build if it disagrees with the code.
+
+  Value references (each type has its own space in FMI 2.0; here they are unique anyway):
+    Real   0-99    outputs: 0-6 the states P P1 P2 x vx y vy, 10-16 the flows
+    Real 100-199   inputs av Qp Pt
+    Real 200-299   parameters, in MODEL.md section 8 table order (200 rho ... 238 zc)
+    Real 300-399   reserved for the state derivatives der(P) ... der(vy) (Model Exchange)
+    Boolean 400-   steady_init
+  ScalarVariable indices (ModelStructure) are positions in ModelVariables: new variables
+  are appended at the end so that existing indices never change.
+-->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="pilot_valve"
+  guid="{67e7ef8e-2687-443e-b2ad-bac148c77697}"
+  description="Two-stage pilot operated relief valve (O. Gad, ASME JDSMC 135(1) 011011, 2013): main piston, conical pilot poppet, two damping orifices and a DCV bypass; 7 states, stiff, integrated by an internal Rodas4 solver"
+  author="pilot_valve developers"
+  version="0.1.0"
+  copyright="pilot_valve developers, MIT OR Apache-2.0"
+  license="MIT OR Apache-2.0"
+  generationTool="pilot_valve fmu-packaging"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="pilot_valve"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="true"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+    </Unit>
+    <Unit name="m3/s">
+      <BaseUnit m="3" s="-1"/>
+      <DisplayUnit name="L/min" factor="6e4"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1e3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m2/s">
+      <BaseUnit m="2" s="-1"/>
+    </Unit>
+    <Unit name="m3/(s.Pa)">
+      <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+  </UnitDefinitions>
+
+  <TypeDefinitions>
+    <SimpleType name="Pressure">
+      <Real quantity="Pressure" unit="Pa" displayUnit="bar"/>
+    </SimpleType>
+    <SimpleType name="VolumeFlowRate">
+      <Real quantity="VolumeFlowRate" unit="m3/s" displayUnit="L/min"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m" displayUnit="mm"/>
+    </SimpleType>
+    <SimpleType name="Velocity">
+      <Real quantity="Velocity" unit="m/s"/>
+    </SimpleType>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="Area">
+      <Real quantity="Area" unit="m2"/>
+    </SimpleType>
+    <SimpleType name="Volume">
+      <Real quantity="Volume" unit="m3"/>
+    </SimpleType>
+    <SimpleType name="Mass">
+      <Real quantity="Mass" unit="kg"/>
+    </SimpleType>
+    <SimpleType name="Force">
+      <Real quantity="Force" unit="N"/>
+    </SimpleType>
+    <SimpleType name="TranslationalSpringConstant">
+      <Real quantity="TranslationalSpringConstant" unit="N/m"/>
+    </SimpleType>
+    <SimpleType name="TranslationalDampingConstant">
+      <Real quantity="TranslationalDampingConstant" unit="N.s/m"/>
+    </SimpleType>
+    <SimpleType name="Density">
+      <Real quantity="Density" unit="kg/m3"/>
+    </SimpleType>
+    <SimpleType name="KinematicViscosity">
+      <Real quantity="KinematicViscosity" unit="m2/s"/>
+    </SimpleType>
+    <SimpleType name="LeakageCoefficient">
+      <Real quantity="LeakageCoefficient" unit="m3/(s.Pa)"/>
+    </SimpleType>
+    <SimpleType name="Coefficient">
+      <Real quantity="Coefficient" unit="1"/>
+    </SimpleType>
+  </TypeDefinitions>
+
+  <LogCategories>
+    <Category name="logEvents" description="Calls of the FMI functions, state changes, step results (verbose)"/>
+    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="Messages of calls that return fmi2Error or fmi2Discard (invalid values, illegal call sequence, integration failures)"/>
+    <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="0.5" tolerance="1e-6" stepSize="1e-3"/>
+
+  <ModelVariables>
+    <!-- Outputs that are states (MODEL.md section 2): calculated, no direct feedthrough. -->
+    <!-- index 1 -->
+    <ScalarVariable name="P" valueReference="0" causality="output" variability="continuous" initial="calculated"
+      description="Inlet cavity pressure (gauge), state, continuity (1)">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="P1" valueReference="1" causality="output" variability="continuous" initial="calculated"
+      description="First cavity pressure (above the main piston), state, continuity (15)">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="P2" valueReference="2" causality="output" variability="continuous" initial="calculated"
+      description="Second cavity pressure (pilot chamber), state, continuity (17)">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="x" valueReference="3" causality="output" variability="continuous" initial="calculated"
+      description="Main piston lift (0 on the seat), state, motion (7)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="vx" valueReference="4" causality="output" variability="continuous" initial="calculated"
+      description="Main piston velocity dx/dt, state, motion (7)">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="y" valueReference="5" causality="output" variability="continuous" initial="calculated"
+      description="Pilot poppet lift (0 on the seat), state, motion (19)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="vy" valueReference="6" causality="output" variability="continuous" initial="calculated"
+      description="Pilot poppet velocity dy/dt, state, motion (19)">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+
+    <!-- Flow outputs (MODEL.md section 3). -->
+    <!-- index 8 -->
+    <ScalarVariable name="Q1" valueReference="10" causality="output" variability="continuous" initial="calculated"
+      description="Flow through damping orifice 1, inlet cavity to first cavity (P to P1), (2)">
+      <Real declaredType="VolumeFlowRate" unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="Q2" valueReference="11" causality="output" variability="continuous" initial="calculated"
+      description="Flow through damping orifice 2, first to second cavity (P1 to P2), (16)">
+      <Real declaredType="VolumeFlowRate" unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="Qv" valueReference="12" causality="output" variability="continuous" initial="calculated"
+      description="Flow through the DCV, inlet cavity to tank, (3)">
+      <Real declaredType="VolumeFlowRate" unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="Qts" valueReference="13" causality="output" variability="continuous" initial="calculated"
+      description="Flow through the main stage, inlet cavity to tank, (4)">
+      <Real declaredType="VolumeFlowRate" unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="Qtp" valueReference="14" causality="output" variability="continuous" initial="calculated"
+      description="Flow through the pilot stage, second cavity to tank, (18)">
+      <Real declaredType="VolumeFlowRate" unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="Ql" valueReference="15" causality="output" variability="continuous" initial="calculated"
+      description="Laminar leakage, inlet cavity to tank, Ql = kl (P - Pt), (5)">
+      <Real declaredType="VolumeFlowRate" unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="Qrv" valueReference="16" causality="output" variability="continuous" initial="calculated"
+      description="All the flow the relief valve passes to tank, Qrv = Qts + Qtp + Ql">
+      <Real declaredType="VolumeFlowRate" unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+
+    <!-- Inputs (MODEL.md section 2). -->
+    <!-- index 15 -->
+    <ScalarVariable name="av" valueReference="100" causality="input" variability="continuous"
+      description="DCV opening area (0: closed), must be >= 0, (3)">
+      <Real declaredType="Area" unit="m2" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="Qp" valueReference="101" causality="input" variability="continuous"
+      description="Pump flow into the inlet cavity (5e-4 m3/s = 30 L/min), (1)">
+      <Real declaredType="VolumeFlowRate" unit="m3/s" displayUnit="L/min" start="5e-4"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="Pt" valueReference="102" causality="input" variability="continuous"
+      description="Tank pressure (gauge), (3)-(5), (18), (19)">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" start="0"/>
+    </ScalarVariable>
+
+    <!-- Parameters (MODEL.md section 8), in table order; yo is tunable, the rest fixed.
+         min/max are the necessary ranges; the FMU also rejects min itself for the quantities
+         that must be strictly positive, and the rules between parameters (xmax, ymax, V1). -->
+    <!-- index 18 -->
+    <ScalarVariable name="rho" valueReference="200" causality="parameter" variability="fixed" initial="exact"
+      description="Oil density, (2)-(5), (8), (16), (18), (20); must be > 0">
+      <Real declaredType="Density" unit="kg/m3" start="870" min="0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="nu" valueReference="201" causality="parameter" variability="fixed" initial="exact"
+      description="Kinematic viscosity (ISO VG 32, 40 C), (2), (8), (16); must be > 0">
+      <Real declaredType="KinematicViscosity" unit="m2/s" start="32e-6" min="0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="B" valueReference="202" causality="parameter" variability="fixed" initial="exact"
+      description="Effective bulk modulus, (1), (15), (17); must be > 0">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" start="1.4e9" min="0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="Ds" valueReference="203" causality="parameter" variability="fixed" initial="exact"
+      description="Main piston diameter (As = pi Ds^2/4), (1), (7), (15); must be > 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="20e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="ms" valueReference="204" causality="parameter" variability="fixed" initial="exact"
+      description="Main piston mass (the paper's mx), (7); must be > 0">
+      <Real declaredType="Mass" unit="kg" start="0.1" min="0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="kx" valueReference="205" causality="parameter" variability="fixed" initial="exact"
+      description="Main spring stiffness, (7); must be > 0">
+      <Real declaredType="TranslationalSpringConstant" unit="N/m" start="5000" min="0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="xoo" valueReference="206" causality="parameter" variability="fixed" initial="exact"
+      description="Main spring precompression, (7); must be >= 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="10e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="xmax" valueReference="207" causality="parameter" variability="fixed" initial="exact"
+      description="Main piston stroke (seat and stroke stops of (7)); must be > 0 and &lt; dm / sin(2 alpha)">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="5e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="dm" valueReference="208" causality="parameter" variability="fixed" initial="exact"
+      description="Main seat diameter, main opening as(x) (the cone-seat form of (22)); must be > 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="16e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="alpha" valueReference="209" causality="parameter" variability="fixed" initial="exact"
+      description="Main seat half angle (45 deg), as(x) and jet force Fjx; in (0, pi/2)">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" start="0.7853981633974483" min="0" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="Cds" valueReference="210" causality="parameter" variability="fixed" initial="exact"
+      description="Main stage discharge coefficient, (4); in (0, 1]">
+      <Real declaredType="Coefficient" unit="1" start="0.62" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="Cc1" valueReference="211" causality="parameter" variability="fixed" initial="exact"
+      description="Main stage jet contraction coefficient, jet force Fjx (the form of (21)); in (0, 1]">
+      <Real declaredType="Coefficient" unit="1" start="0.64" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="a1" valueReference="212" causality="parameter" variability="fixed" initial="exact"
+      description="Flow area across the piston circumference, damping force (8)-(9); must be > 0">
+      <Real declaredType="Area" unit="m2" start="6.3e-7" min="0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="Ls" valueReference="213" causality="parameter" variability="fixed" initial="exact"
+      description="Piston sealing length, damping force (8)-(9); must be > 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="15e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="fc" valueReference="214" causality="parameter" variability="fixed" initial="exact"
+      description="Coulomb friction per unit P1, Fc = Fpr + fc max(P1, 0), (14); must be >= 0">
+      <Real declaredType="Area" unit="m2" start="1e-6" min="0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="Fpr" valueReference="215" causality="parameter" variability="fixed" initial="exact"
+      description="Seal preload friction, (14); must be >= 0">
+      <Real declaredType="Force" unit="N" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="vs" valueReference="216" causality="parameter" variability="fixed" initial="exact"
+      description="Friction regularisation velocity, Ff = Fc tanh(vx / vs), (14); must be > 0">
+      <Real declaredType="Velocity" unit="m/s" start="1e-4" min="0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="d1" valueReference="217" causality="parameter" variability="fixed" initial="exact"
+      description="Damping orifice 1 diameter, (2); must be > 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="1.0e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="L1" valueReference="218" causality="parameter" variability="fixed" initial="exact"
+      description="Damping orifice 1 length, (2); must be > 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="3e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="d2" valueReference="219" causality="parameter" variability="fixed" initial="exact"
+      description="Damping orifice 2 diameter, (16); must be > 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="0.8e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="L2" valueReference="220" causality="parameter" variability="fixed" initial="exact"
+      description="Damping orifice 2 length, (16); must be > 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="2e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="dp" valueReference="221" causality="parameter" variability="fixed" initial="exact"
+      description="Pilot seat diameter (aP0 = pi dp^2/4), (17), (19), (22), (23); must be > 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="3e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="beta" valueReference="222" causality="parameter" variability="fixed" initial="exact"
+      description="Pilot poppet half angle (30 deg), (21)-(23); in (0, pi/2)">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="my" valueReference="223" causality="parameter" variability="fixed" initial="exact"
+      description="Pilot poppet mass, (19); must be > 0">
+      <Real declaredType="Mass" unit="kg" start="5e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="ky" valueReference="224" causality="parameter" variability="fixed" initial="exact"
+      description="Pilot spring stiffness, (19); must be > 0">
+      <Real declaredType="TranslationalSpringConstant" unit="N/m" start="35000" min="0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="yo" valueReference="225" causality="parameter" variability="tunable" initial="exact"
+      description="Pilot spring precompression, the set-pressure screw (2 mm: about 99 bar), (19); tunable; must be >= 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="2e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="ymax" valueReference="226" causality="parameter" variability="fixed" initial="exact"
+      description="Pilot stroke (seat and stroke stops of (19)); must be > 0 and ymax sin(beta) cos(beta) &lt; dp/2">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="1e-3" min="0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="Cdp" valueReference="227" causality="parameter" variability="fixed" initial="exact"
+      description="Pilot discharge coefficient, (18), (20), (21); in (0, 1]">
+      <Real declaredType="Coefficient" unit="1" start="0.62" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="Cc2" valueReference="228" causality="parameter" variability="fixed" initial="exact"
+      description="Pilot jet contraction coefficient, (21); in (0, 1]">
+      <Real declaredType="Coefficient" unit="1" start="0.64" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="a2" valueReference="229" causality="parameter" variability="fixed" initial="exact"
+      description="Flow area across the poppet guide, damping force (20); must be > 0">
+      <Real declaredType="Area" unit="m2" start="2.5e-7" min="0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="cy" valueReference="230" causality="parameter" variability="fixed" initial="exact"
+      description="Added linear pilot damping (0: (20) alone), (20); must be >= 0">
+      <Real declaredType="TranslationalDampingConstant" unit="N.s/m" start="20" min="0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="V" valueReference="231" causality="parameter" variability="fixed" initial="exact"
+      description="Inlet cavity volume, (1); must be > 0">
+      <Real declaredType="Volume" unit="m3" start="1e-4" min="0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="V1" valueReference="232" causality="parameter" variability="fixed" initial="exact"
+      description="First cavity volume (above the main piston), (15); must be > As xmax">
+      <Real declaredType="Volume" unit="m3" start="2e-5" min="0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="V2" valueReference="233" causality="parameter" variability="fixed" initial="exact"
+      description="Second cavity volume (pilot chamber), (17); must be > 0">
+      <Real declaredType="Volume" unit="m3" start="2e-6" min="0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="kl" valueReference="234" causality="parameter" variability="fixed" initial="exact"
+      description="Inlet-to-tank leakage coefficient, Ql = kl (P - Pt), (5); must be >= 0">
+      <Real declaredType="LeakageCoefficient" unit="m3/(s.Pa)" start="1e-13" min="0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="Cdv" valueReference="235" causality="parameter" variability="fixed" initial="exact"
+      description="DCV discharge coefficient, (3); in (0, 1]">
+      <Real declaredType="Coefficient" unit="1" start="0.62" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="dptr" valueReference="236" causality="parameter" variability="fixed" initial="exact"
+      description="Transition pressure of the regularised turbulent law, (3), (4), (18), jet forces (21); must be > 0">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" start="1e4" min="0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="kc" valueReference="237" causality="parameter" variability="fixed" initial="exact"
+      description="Stiffness of the seat and stroke stops, (7), (19); must be > 0">
+      <Real declaredType="TranslationalSpringConstant" unit="N/m" start="1e8" min="0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="zc" valueReference="238" causality="parameter" variability="fixed" initial="exact"
+      description="Damping ratio of the seat and stroke stops, (7), (19); must be > 0">
+      <Real declaredType="Coefficient" unit="1" start="1.0" min="0"/>
+    </ScalarVariable>
+
+    <!-- index 57 -->
+    <ScalarVariable name="steady_init" valueReference="400" causality="parameter" variability="fixed" initial="exact"
+      description="Start at the equilibrium for the inputs at the start time (all derivatives zero) instead of the rest state P = P1 = P2 = Pt, x = y = vx = vy = 0 (MODEL.md section 8)">
+      <Boolean start="false"/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <!-- Direct feedthrough in Co-Simulation (knowns: the inputs 15 av, 16 Qp, 17 Pt): the
+         states have none; Q1 and Q2 are functions of the states alone; the flows to tank
+         depend on Pt through P - Pt or P2 - Pt, Qv also on av. Ql = kl (P - Pt) is linear in
+         Pt with the fixed factor -kl. Qp enters only the derivative of P (1). -->
+    <Outputs>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies="15 17" dependenciesKind="dependent dependent"/>
+      <Unknown index="11" dependencies="17" dependenciesKind="dependent"/>
+      <Unknown index="12" dependencies="17" dependenciesKind="dependent"/>
+      <Unknown index="13" dependencies="17" dependenciesKind="fixed"/>
+      <Unknown index="14" dependencies="17" dependenciesKind="dependent"/>
+    </Outputs>
+    <!-- The initial values of the outputs depend on every known (the rest state on Pt;
+         with steady_init on all inputs and parameters): no dependencies attribute. -->
+    <InitialUnknowns>
+      <Unknown index="1"/>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,103 @@
+//! What the generic FMI 2.0 layer needs of a model. The layer (state machine,
+//! logging, C ABI, FMU-state serialization) is written once against this
+//! trait; `crate::fmu` implements it for the valve.
+
+use serde::{de::DeserializeOwned, Serialize};
+
+/// Where in the FMI calling sequence a `set_*` happens; the model decides from
+/// causality/variability what may be set where (MODEL.md: `yo` tunable, the
+/// other parameters fixed, inputs continuous).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// After fmi2Instantiate / fmi2Reset, before fmi2EnterInitializationMode.
+    Instantiated,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    Initialization,
+    /// After fmi2ExitInitializationMode (stepping).
+    Running,
+}
+
+/// How bad a model error is (maps to fmi2Discard / fmi2Error / fmi2Fatal).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Severity {
+    /// The step could not be completed; the instance is still usable (fmi2Discard).
+    Discard,
+    /// The call failed; the instance keeps its last good state (fmi2Error).
+    Error,
+}
+
+/// A failed model call: the message reaches the host's logger.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError {
+    pub severity: Severity,
+    pub message: String,
+}
+
+impl ModelError {
+    /// An fmi2Error with a message.
+    #[must_use]
+    pub fn error(message: impl Into<String>) -> Self {
+        Self { severity: Severity::Error, message: message.into() }
+    }
+    /// An fmi2Discard with a message.
+    #[must_use]
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self { severity: Severity::Discard, message: message.into() }
+    }
+}
+
+/// Value reference, as in modelDescription.xml.
+pub type ValueReference = u32;
+
+/// A model behind the FMI 2.0 layer. `Clone` must not allocate for models used
+/// in a hot loop (the layer clones to make multi-value `set_*` calls atomic:
+/// either every value is taken or none). Serde for fmi2SerializeFMUstate.
+pub trait Fmi2Model: Clone + Serialize + DeserializeOwned + Send + 'static {
+    /// The `guid` of modelDescription.xml, checked by fmi2Instantiate.
+    const GUID: &'static str;
+    /// The `modelIdentifier`.
+    const MODEL_IDENTIFIER: &'static str;
+
+    /// A model at the start values of modelDescription.xml (fmi2Instantiate, fmi2Reset).
+    fn new() -> Self;
+    /// fmi2SetupExperiment (tolerance, start time, stop time).
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), ModelError>;
+    /// fmi2EnterInitializationMode.
+    fn enter_initialization(&mut self) -> Result<(), ModelError>;
+    /// fmi2ExitInitializationMode: validate parameters, compute the initial state
+    /// (e.g. `steady_init`).
+    fn exit_initialization(&mut self) -> Result<(), ModelError>;
+
+    fn get_real(&self, vr: ValueReference) -> Result<f64, ModelError>;
+    fn set_real(&mut self, vr: ValueReference, value: f64, phase: Phase) -> Result<(), ModelError>;
+    fn get_integer(&self, vr: ValueReference) -> Result<i32, ModelError>;
+    fn set_integer(&mut self, vr: ValueReference, value: i32, phase: Phase) -> Result<(), ModelError>;
+    fn get_boolean(&self, vr: ValueReference) -> Result<bool, ModelError>;
+    fn set_boolean(&mut self, vr: ValueReference, value: bool, phase: Phase) -> Result<(), ModelError>;
+    /// String variables (the valve has none: every vr is an error).
+    fn get_string(&self, vr: ValueReference) -> Result<&str, ModelError>;
+    fn set_string(&mut self, vr: ValueReference, value: &str, phase: Phase) -> Result<(), ModelError>;
+
+    /// fmi2SetRealInputDerivatives: `order` 1 supported (canInterpolateInputs).
+    fn set_real_input_derivative(
+        &mut self,
+        vr: ValueReference,
+        order: i32,
+        value: f64,
+    ) -> Result<(), ModelError>;
+    /// fmi2GetRealOutputDerivatives (maxOutputDerivativeOrder, 0 if unsupported → error).
+    fn get_real_output_derivative(&self, vr: ValueReference, order: i32) -> Result<f64, ModelError>;
+
+    /// Current model time [s].
+    fn time(&self) -> f64;
+    /// Advance from `time()` to `t + h` exactly (the layer has checked the
+    /// communication point against `time()` and `h > 0`). On error the model
+    /// stays at its last good state; `time()` then tells where it stopped
+    /// (fmi2LastSuccessfulTime).
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError>;
+}

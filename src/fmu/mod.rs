@@ -1,0 +1,1 @@
+//! The valve behind the fmi2 layer.

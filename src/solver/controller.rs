@@ -1,0 +1,115 @@
+//! Step-size control: Gustafsson's predictive controller as in Hairer's `rodas.f`
+//! (Hairer & Wanner II, section IV.8, (8.21)), safety 0.9, `h_new / h` in [0.2, 6].
+
+use serde::{Deserialize, Serialize};
+
+/// Safety factor.
+const SAFE: f64 = 0.9;
+/// Smallest `h / h_new` (largest growth 6).
+const FAC_GROW: f64 = 1.0 / 6.0;
+/// Largest `h / h_new` (largest shrink to 0.2).
+const FAC_SHRINK: f64 = 5.0;
+/// Smallest error remembered for the predictive formula.
+const ERR_FLOOR: f64 = 1e-2;
+/// Step reduction after a rejected first step (no history to trust).
+const FIRST_REJECT: f64 = 0.1;
+/// Step reduction after a non-finite or singular step.
+pub(crate) const NONFINITE_REJECT: f64 = 0.25;
+
+/// `err^(1/4)`, the error exponent of the 3rd-order embedded estimate.
+#[inline]
+fn quartic_root(x: f64) -> f64 {
+    x.sqrt().sqrt()
+}
+
+/// Controller memory.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Controller {
+    /// Last accepted (full) step [s]; 0 when there is no history.
+    h_acc: f64,
+    /// Its error norm (at least [`ERR_FLOOR`]).
+    err_acc: f64,
+    /// The previous attempt was rejected.
+    rejected: bool,
+    /// No step accepted since construction or `restart`.
+    first: bool,
+}
+
+impl Default for Controller {
+    fn default() -> Self {
+        Self { h_acc: 0.0, err_acc: ERR_FLOOR, rejected: false, first: true }
+    }
+}
+
+impl Controller {
+    /// Forget the history (input jump).
+    #[inline]
+    pub(crate) fn reset(&mut self) {
+        *self = Self::default();
+    }
+
+    /// Step `h` was accepted with error norm `err <= 1`: the next step size.
+    /// `remember = false` for a step shortened to land on `t_end`: its error says
+    /// little about the natural step, so the predictive history is kept as it was.
+    #[inline]
+    #[must_use]
+    pub(crate) fn accept(&mut self, h: f64, err: f64, remember: bool) -> f64 {
+        let mut fac = (quartic_root(err) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
+        if self.h_acc > 0.0 {
+            let gus = (self.h_acc / h) * quartic_root(err * err / self.err_acc) / SAFE;
+            fac = fac.max(gus.clamp(FAC_GROW, FAC_SHRINK));
+        }
+        let mut h_new = h / fac;
+        if self.rejected {
+            h_new = h_new.min(h);
+        }
+        if remember {
+            self.h_acc = h;
+            self.err_acc = err.max(ERR_FLOOR);
+        }
+        self.rejected = false;
+        self.first = false;
+        h_new
+    }
+
+    /// Step `h` failed the error test (`err > 1`): the step size to retry with.
+    #[inline]
+    #[must_use]
+    pub(crate) fn reject(&mut self, h: f64, err: f64) -> f64 {
+        self.rejected = true;
+        if self.first {
+            h * FIRST_REJECT
+        } else {
+            h / (quartic_root(err) / SAFE).clamp(FAC_GROW, FAC_SHRINK)
+        }
+    }
+
+    /// Step `h` produced a non-finite value or a singular matrix.
+    #[inline]
+    #[must_use]
+    pub(crate) fn reject_hard(&mut self, h: f64) -> f64 {
+        self.rejected = true;
+        h * NONFINITE_REJECT
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn growth_and_shrink_are_bounded() {
+        let mut c = Controller::default();
+        assert_eq!(c.accept(1.0, 0.0, true), 6.0);
+        let h = c.reject(1.0, 1e30);
+        assert!((h - 0.2).abs() < 1e-15, "{h}");
+        // after a rejection the next accepted step may not grow
+        assert!(c.accept(0.2, 1e-6, true) <= 0.2);
+    }
+
+    #[test]
+    fn first_rejection_cuts_by_ten() {
+        let mut c = Controller::default();
+        assert_eq!(c.reject(1.0, 2.0), 0.1);
+    }
+}

@@ -1,0 +1,430 @@
+//! Rodas4 (Hairer & Wanner), coefficients from the published tables
+//! ([`super::tableau`]): 6 stages, order 4 with an embedded order-3 estimate,
+//! stiffly accurate, L-stable, non-autonomous (uses `df/dt`).
+//!
+//! One step: one call of [`OdeSystem::rhs_and_jacobian`] at `(t, y)`, one LU of
+//! `W = I/(gamma h) - J`, five more `f` evaluations, six solves with `W`. After a
+//! rejected step the linearisation at `(t, y)` is reused (only `W` is refactored).
+//!
+//! Dense output: the 3rd-order continuous extension of Rodas4 (Hairer's `rodas.f`,
+//! `CONTRO`), exact at both ends of the step.
+
+use super::controller::Controller;
+use super::lu::Lu;
+use super::tableau::*;
+use super::{check_rtol, OdeSystem, SolverError, SolverOptions, Stats};
+use nalgebra::{SMatrix, SVector};
+use serde::{Deserialize, Serialize};
+
+/// Rodas4 integrator state. `Clone` + serde so that an FMU can save and
+/// restore it (the step size and dense output travel with it).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Rodas4<const N: usize> {
+    t: f64,
+    y: SVector<f64, N>,
+    opts: SolverOptions<N>,
+    stats: Stats,
+    /// Step size [s] proposed for the next step; `None` before the first step.
+    h: Option<f64>,
+    /// Estimate a fresh starting step at the next attempt (after `restart` or a failure).
+    fresh_start: bool,
+    ctrl: Controller,
+    dense: Option<Dense<N>>,
+}
+
+/// The continuous extension of the last accepted step.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Dense<const N: usize> {
+    t0: f64,
+    t1: f64,
+    h: f64,
+    y0: SVector<f64, N>,
+    y1: SVector<f64, N>,
+    q3: SVector<f64, N>,
+    q4: SVector<f64, N>,
+}
+
+/// `f`, `J = df/dy`, `f_t = df/dt` at the current point.
+struct Linearisation<const N: usize> {
+    f0: SVector<f64, N>,
+    jac: SMatrix<f64, N, N>,
+    ft: SVector<f64, N>,
+}
+
+/// A computed (not yet accepted) step.
+struct Trial<const N: usize> {
+    y_new: SVector<f64, N>,
+    /// Weighted RMS norm of the error estimate (NaN/inf if the step is not finite).
+    err: f64,
+    k: [SVector<f64, N>; 5],
+}
+
+/// Why a step attempt was thrown away (for the error reported at `h_min`).
+#[derive(Clone, Copy)]
+enum Failure {
+    ErrorTest,
+    NonFinite,
+    Singular,
+}
+
+#[inline]
+fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+#[inline]
+fn all_finite_m<const N: usize>(m: &SMatrix<f64, N, N>) -> bool {
+    m.iter().all(|x| x.is_finite())
+}
+
+impl<const N: usize> Rodas4<N> {
+    /// A new integrator at `(t0, y0)`. `InvalidInput` if `t0` or `y0` is not finite
+    /// or an option is invalid (see [`SolverOptions::validate`]).
+    pub fn new(t0: f64, y0: SVector<f64, N>, opts: SolverOptions<N>) -> Result<Self, SolverError> {
+        opts.validate()?;
+        check_state(t0, &y0)?;
+        Ok(Self {
+            t: t0,
+            y: y0,
+            opts,
+            stats: Stats::default(),
+            h: None,
+            fresh_start: true,
+            ctrl: Controller::default(),
+            dense: None,
+        })
+    }
+    /// Current time [s].
+    #[must_use]
+    #[inline]
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+    /// Current state.
+    #[must_use]
+    #[inline]
+    pub fn y(&self) -> &SVector<f64, N> {
+        &self.y
+    }
+    /// Work counters.
+    #[must_use]
+    #[inline]
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+    /// Options in force.
+    #[must_use]
+    pub fn options(&self) -> &SolverOptions<N> {
+        &self.opts
+    }
+    /// The step size [s] the next step will try (`None` before the first step).
+    #[must_use]
+    pub fn step_size(&self) -> Option<f64> {
+        self.h
+    }
+    /// Propose the step size of the next step (must be finite and > 0); it is still
+    /// bounded by `h_max` and by the starting-step estimate after a restart.
+    pub fn set_step_size(&mut self, h: f64) -> Result<(), SolverError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(SolverError::InvalidInput(format!("step size {h} must be finite and > 0")));
+        }
+        self.h = Some(h);
+        Ok(())
+    }
+    /// Change the relative tolerance (must be > 0 and finite).
+    pub fn set_rtol(&mut self, rtol: f64) -> Result<(), SolverError> {
+        check_rtol(rtol)?;
+        self.opts.rtol = rtol;
+        Ok(())
+    }
+    /// Replace all options (validated as in [`Rodas4::new`]); the step size is kept.
+    pub fn set_options(&mut self, opts: SolverOptions<N>) -> Result<(), SolverError> {
+        opts.validate()?;
+        self.opts = opts;
+        Ok(())
+    }
+    /// Replace the state (e.g. an FMU state restored); the proposed step size is kept,
+    /// the dense output of the last step is invalidated. `InvalidInput` if not finite.
+    pub fn set_state(&mut self, t: f64, y: SVector<f64, N>) -> Result<(), SolverError> {
+        check_state(t, &y)?;
+        self.t = t;
+        self.y = y;
+        self.dense = None;
+        Ok(())
+    }
+    /// The right-hand side jumped at the current time (an input step): forget the
+    /// step-size controller's history and take a conservative first step. Cheap.
+    ///
+    /// The next step uses `min(proposed h, starting-step estimate)`, the estimate
+    /// being computed from the `f` and `J` that the step evaluates anyway.
+    #[inline]
+    pub fn restart(&mut self) {
+        self.ctrl.reset();
+        self.fresh_start = true;
+    }
+    /// Integrate to exactly `t_end`; the last step is shortened to land on it, the
+    /// step size proposed for the next call is kept. No heap allocation.
+    #[inline]
+    pub fn advance_to<S: OdeSystem<N>>(&mut self, sys: &S, t_end: f64) -> Result<(), SolverError> {
+        self.advance_to_with(sys, t_end, |_, _| {})
+    }
+
+    /// [`Rodas4::advance_to`], calling `on_step(t, y)` after every accepted step
+    /// (the last one at `t_end`); inside it, [`Rodas4::dense_output`] covers the step.
+    /// No heap allocation (as long as `on_step` does none).
+    pub fn advance_to_with<S, F>(
+        &mut self,
+        sys: &S,
+        t_end: f64,
+        mut on_step: F,
+    ) -> Result<(), SolverError>
+    where
+        S: OdeSystem<N>,
+        F: FnMut(f64, &SVector<f64, N>),
+    {
+        if !(t_end.is_finite() && t_end >= self.t) {
+            return Err(SolverError::InvalidTarget { t: self.t, t_end });
+        }
+        if t_end == self.t {
+            return Ok(());
+        }
+        let h_min = self.opts.h_min;
+        let h_max = self.opts.h_max;
+        let max_steps = self.opts.max_steps;
+        let mut attempts: u64 = 0;
+        let mut lin: Option<Linearisation<N>> = None;
+        let mut h = self.h.unwrap_or(f64::INFINITY);
+        let mut failure = Failure::ErrorTest;
+        loop {
+            let l = match lin.take() {
+                Some(l) => l,
+                None => {
+                    let (f0, jac, ft) = sys.rhs_and_jacobian(self.t, &self.y);
+                    self.stats.rhs_evals += 1;
+                    self.stats.jac_evals += 1;
+                    if !(all_finite(&f0) && all_finite_m(&jac) && all_finite(&ft)) {
+                        return Err(self.fail(SolverError::NonFinite { t: self.t }));
+                    }
+                    Linearisation { f0, jac, ft }
+                }
+            };
+            if self.fresh_start || self.h.is_none() {
+                h = h.min(self.starting_step(&l));
+                self.fresh_start = false;
+            }
+            h = h.min(h_max);
+
+            let remaining = t_end - self.t;
+            let last = 1.01 * h >= remaining;
+            let h_step = if last { remaining } else { h };
+            if !last && (h < h_min || self.t + h == self.t) {
+                let (t, h) = (self.t, h);
+                return Err(self.fail(match failure {
+                    Failure::ErrorTest => SolverError::StepSizeTooSmall { t, h },
+                    Failure::NonFinite => SolverError::NonFinite { t },
+                    Failure::Singular => SolverError::SingularMatrix { t },
+                }));
+            }
+            if attempts >= max_steps {
+                let t = self.t;
+                return Err(self.fail(SolverError::TooManySteps { t, steps: max_steps }));
+            }
+            attempts += 1;
+
+            let trial = self.attempt(sys, &l, h_step);
+            let Some(trial) = trial else {
+                self.stats.rejected += 1;
+                failure = Failure::Singular;
+                h = self.ctrl.reject_hard(h_step);
+                lin = Some(l);
+                continue;
+            };
+            if !(trial.err.is_finite() && all_finite(&trial.y_new)) {
+                self.stats.rejected += 1;
+                failure = Failure::NonFinite;
+                h = self.ctrl.reject_hard(h_step);
+                lin = Some(l);
+                continue;
+            }
+            if trial.err > 1.0 {
+                self.stats.rejected += 1;
+                failure = Failure::ErrorTest;
+                h = self.ctrl.reject(h_step, trial.err);
+                lin = Some(l);
+                continue;
+            }
+
+            // Accepted.
+            let shortened = last && h_step < h;
+            let mut h_new = self.ctrl.accept(h_step, trial.err, !shortened);
+            if shortened && h_new >= h_step {
+                // Landing on t_end must not shrink the natural step.
+                h_new = h_new.max(h);
+            }
+            let t_new = if last { t_end } else { self.t + h_step };
+            self.commit(t_new, h_step, &trial);
+            h = h_new.min(h_max);
+            self.h = Some(h);
+            failure = Failure::ErrorTest;
+            on_step(self.t, &self.y);
+            if last {
+                return Ok(());
+            }
+        }
+    }
+
+    /// One step of exactly `h` from the current point, accepted whatever its error
+    /// (for order tests). Returns the error norm. The step-size proposal is untouched.
+    #[doc(hidden)]
+    pub fn step_fixed<S: OdeSystem<N>>(&mut self, sys: &S, h: f64) -> Result<f64, SolverError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(SolverError::InvalidInput(format!("step size {h}")));
+        }
+        let (f0, jac, ft) = sys.rhs_and_jacobian(self.t, &self.y);
+        self.stats.rhs_evals += 1;
+        self.stats.jac_evals += 1;
+        let l = Linearisation { f0, jac, ft };
+        let trial = self.attempt(sys, &l, h).ok_or(SolverError::SingularMatrix { t: self.t })?;
+        if !(trial.err.is_finite() && all_finite(&trial.y_new)) {
+            return Err(SolverError::NonFinite { t: self.t });
+        }
+        self.commit(self.t + h, h, &trial);
+        Ok(trial.err)
+    }
+
+    /// Dense output inside the last accepted step: `y(t)` for `t` in `[t_prev, t]`,
+    /// `None` outside it or when there is no last step. 3rd order; equal to the
+    /// step's end values at its ends.
+    #[must_use]
+    pub fn dense_output(&self, t: f64) -> Option<SVector<f64, N>> {
+        let d = self.dense.as_ref()?;
+        if !(t >= d.t0 && t <= d.t1) {
+            return None;
+        }
+        if t == d.t1 {
+            return Some(d.y1);
+        }
+        let s = (t - d.t0) / d.h;
+        let s1 = 1.0 - s;
+        Some(d.y0 * s1 + (d.y1 + (d.q3 + d.q4 * s) * s1) * s)
+    }
+
+    /// The interval `[t_prev, t]` of the last accepted step, if any.
+    #[must_use]
+    pub fn last_step(&self) -> Option<(f64, f64)> {
+        self.dense.as_ref().map(|d| (d.t0, d.t1))
+    }
+
+    /// On failure: the next call starts with a fresh step estimate.
+    #[cold]
+    fn fail(&mut self, e: SolverError) -> SolverError {
+        self.fresh_start = true;
+        e
+    }
+
+    /// Accept `trial` as the step from `self.t` to `t_new`.
+    #[inline]
+    fn commit(&mut self, t_new: f64, h: f64, trial: &Trial<N>) {
+        let k = &trial.k;
+        let q3 = k[0] * DD21 + k[1] * DD22 + k[2] * DD23 + k[3] * DD24 + k[4] * DD25;
+        let q4 = k[0] * DD31 + k[1] * DD32 + k[2] * DD33 + k[3] * DD34 + k[4] * DD35;
+        self.dense = Some(Dense { t0: self.t, t1: t_new, h, y0: self.y, y1: trial.y_new, q3, q4 });
+        self.t = t_new;
+        self.y = trial.y_new;
+        self.stats.steps += 1;
+    }
+
+    /// A Rodas4 step of size `h` from `(self.t, self.y)`; `None` if `W` is singular.
+    #[inline]
+    fn attempt<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        l: &Linearisation<N>,
+        h: f64,
+    ) -> Option<Trial<N>> {
+        let t = self.t;
+        let y = &self.y;
+        let inv_h = 1.0 / h;
+        let mut w = -l.jac;
+        let diag = inv_h / GAMMA;
+        for i in 0..N {
+            w[(i, i)] += diag;
+        }
+        self.stats.lu_decomps += 1;
+        let lu = Lu::factor(w)?;
+        let hft = l.ft * h;
+
+        let k1 = lu.solve(l.f0 + hft * D1);
+
+        let f2 = sys.rhs(t + C2 * h, &(y + k1 * A21));
+        let k2 = lu.solve(f2 + hft * D2 + k1 * (C21 * inv_h));
+
+        let f3 = sys.rhs(t + C3 * h, &(y + k1 * A31 + k2 * A32));
+        let k3 = lu.solve(f3 + hft * D3 + (k1 * C31 + k2 * C32) * inv_h);
+
+        let f4 = sys.rhs(t + C4 * h, &(y + k1 * A41 + k2 * A42 + k3 * A43));
+        let k4 = lu.solve(f4 + hft * D4 + (k1 * C41 + k2 * C42 + k3 * C43) * inv_h);
+
+        let t1 = t + h;
+        let y5 = y + k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54;
+        let f5 = sys.rhs(t1, &y5);
+        let k5 = lu.solve(f5 + (k1 * C51 + k2 * C52 + k3 * C53 + k4 * C54) * inv_h);
+
+        let y6 = y5 + k5;
+        let f6 = sys.rhs(t1, &y6);
+        let k6 = lu.solve(f6 + (k1 * C61 + k2 * C62 + k3 * C63 + k4 * C64 + k5 * C65) * inv_h);
+        self.stats.rhs_evals += 5;
+
+        let y_new = y6 + k6;
+        let err = self.error_norm(&k6, &y_new);
+        Some(Trial { y_new, err, k: [k1, k2, k3, k4, k5] })
+    }
+
+    /// RMS over `i` of `e_i / (atol_i + rtol max(|y_i|, |y_new_i|))`.
+    #[inline]
+    fn error_norm(&self, e: &SVector<f64, N>, y_new: &SVector<f64, N>) -> f64 {
+        let rtol = self.opts.rtol;
+        let mut sum = 0.0;
+        for i in 0..N {
+            let sc = self.opts.atol[i] + rtol * self.y[i].abs().max(y_new[i].abs());
+            let r = e[i] / sc;
+            sum += r * r;
+        }
+        (sum / N as f64).sqrt()
+    }
+
+    /// Starting step (Hairer & Wanner I, II.4 "starting step size", with the second
+    /// derivative taken exactly as `J f + f_t` instead of by an extra `f` call).
+    fn starting_step(&self, l: &Linearisation<N>) -> f64 {
+        let ydd = l.jac * l.f0 + l.ft;
+        let rtol = self.opts.rtol;
+        let (mut d0, mut d1, mut d2) = (0.0, 0.0, 0.0);
+        for i in 0..N {
+            let sc = self.opts.atol[i] + rtol * self.y[i].abs();
+            d0 += (self.y[i] / sc).powi(2);
+            d1 += (l.f0[i] / sc).powi(2);
+            d2 += (ydd[i] / sc).powi(2);
+        }
+        let n = N as f64;
+        let (d0, d1, d2) = ((d0 / n).sqrt(), (d1 / n).sqrt(), (d2 / n).sqrt());
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let dm = d1.max(d2);
+        let h1 = if dm <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / dm).sqrt().sqrt() };
+        let h = (100.0 * h0).min(h1);
+        if h.is_finite() && h > 0.0 {
+            h.max(self.opts.h_min)
+        } else {
+            1e-6_f64.max(self.opts.h_min)
+        }
+    }
+}
+
+fn check_state<const N: usize>(t: f64, y: &SVector<f64, N>) -> Result<(), SolverError> {
+    if !t.is_finite() {
+        return Err(SolverError::InvalidInput(format!("t = {t} is not finite")));
+    }
+    if let Some(i) = y.iter().position(|v| !v.is_finite()) {
+        return Err(SolverError::InvalidInput(format!("y[{i}] = {} is not finite", y[i])));
+    }
+    Ok(())
+}

@@ -1,0 +1,22 @@
+"""`fmpy simulate` with no input at all: the default experiment shows the valve loading from
+rest (av = 0, Qp = 30 L/min) and relieving at MODEL.md section 9's pressure."""
+
+import numpy as np
+
+from util import BAR
+
+
+def test_default_simulation_settles_at_relief_pressure(fmu_path):
+    from fmpy import simulate_fmu
+
+    res = simulate_fmu(fmu_path, output=["P", "P1", "P2", "x", "y", "Qrv", "Qp"])
+    t, P = res["time"], res["P"]
+    assert abs(t[0]) < 1e-12 and abs(t[-1] - 0.5) < 1e-9, (t[0], t[-1])
+    assert P[0] == 0.0  # rest start, gauge pressure of the tank
+    # Settled: the last 0.1 s stay within 0.5 % of 114.6 bar (MODEL.md section 9) ...
+    last = t >= 0.4
+    print(f"P(0.5) = {P[-1] / BAR:.4f} bar, range over [0.4, 0.5]: "
+          f"{P[last].min() / BAR:.4f} .. {P[last].max() / BAR:.4f} bar")
+    assert np.all(np.abs(P[last] - 114.6 * BAR) <= 0.005 * 114.6 * BAR)
+    # ... and the valve passes the pump flow (steady continuity, flows in m^3/s)
+    assert abs(res["Qrv"][-1] - res["Qp"][-1]) < 1e-3 * res["Qp"][-1]

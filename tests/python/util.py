@@ -1,0 +1,317 @@
+"""Helpers for the pilot_valve.fmu tests: MODEL.md section 9 inputs and key figures, and a
+thin manual co-simulation loop over fmpy's FMU2Slave.
+
+Units: everything SI, as the FMU (pressures in Pa, lifts in m, flows in m^3/s); BAR, MM, LPM
+convert for messages and tolerances.
+"""
+
+from __future__ import annotations
+
+import math
+import subprocess
+from dataclasses import dataclass, asdict
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+FMU = ROOT / "target" / "fmu" / "pilot_valve.fmu"
+SCENARIOS = ROOT / "target" / "release" / "scenarios"
+
+BAR = 1e5
+MM = 1e-3
+LPM = 1e-3 / 60.0
+
+# MODEL.md section 9, S1
+QP = 5e-4  # pump flow [m^3/s] (30 L/min)
+AV_OPEN = 2e-5  # DCV opening area [m^2]
+T_CLOSE = (0.1, 0.12)  # av ramps 2e-5 -> 0 over this interval
+T_OPEN = (1.0, 1.02)  # and 0 -> 2e-5 over this one
+T_END = 1.5
+T_STEADY = 0.9  # where the settled values are read
+
+# MODEL.md section 8 defaults used by the analytic checks
+RHO = 870.0
+CDV = 0.62
+KY = 35000.0
+DP = 3e-3
+
+
+def ramp(t, t0, t1, a, b):
+    """MODEL.md's ramp(t, t0, t1, a, b): a before t0, b after t1, linear between."""
+    t = np.asarray(t, dtype=float)
+    return np.where(t <= t0, a, np.where(t >= t1, b, a + (b - a) * (t - t0) / (t1 - t0)))
+
+
+def av_s1(t):
+    """S1's DCV opening area av(t) [m^2]."""
+    t = np.asarray(t, dtype=float)
+    return np.where(t < 0.5, ramp(t, *T_CLOSE, AV_OPEN, 0.0), ramp(t, *T_OPEN, 0.0, AV_OPEN))
+
+
+def av_s3(t):
+    """S3's av(t): S1 with its ramps replaced by steps at t = 0.1 and t = 1.0 s."""
+    t = np.asarray(t, dtype=float)
+    return np.where((t >= T_CLOSE[0]) & (t < T_OPEN[0]), 0.0, AV_OPEN)
+
+
+def p_open_analytic(qp=QP, av=AV_OPEN, cdv=CDV, rho=RHO):
+    """Inlet pressure with the DCV open and the valve closed [Pa]: Qp = Cdv av sqrt(2 P / rho).
+
+    Neglects the leakage kl P (1.4e-4 of Qp at 7 bar) and the regularisation below dptr
+    (5e-5 relative at 7 bar): both far below the 0.01 bar the tests ask for.
+    """
+    return 0.5 * rho * (qp / (cdv * av)) ** 2
+
+
+def _signal_table(breakpoints, columns):
+    """A structured array for fmpy's input= from piecewise-linear breakpoints.
+
+    Every interior breakpoint is written twice (same time, same value). fmpy reads that as a
+    time event: at a communication point equal to the corner it takes the value and the
+    derivative of the segment that *starts* there. With a single corner sample fmpy's
+    interpolation (searchsorted 'left') gives the derivative of the segment that ends there,
+    so the first step of each ramp would be held: that is fmpy's table lookup, not the FMU.
+    """
+    t = []
+    for i, tb in enumerate(breakpoints):
+        t.append(tb)
+        if 0 < i < len(breakpoints) - 1:
+            t.append(tb)
+    t = np.array(t)
+    dtype = [("time", np.float64)] + [(name, np.float64) for name in columns]
+    sig = np.zeros(len(t), dtype=dtype)
+    sig["time"] = t
+    for name, f in columns.items():
+        sig[name] = f(t)
+    return sig
+
+
+def s1_input():
+    """S1 as fmpy input (av ramps, Qp = 5e-4, Pt = 0), 0 to 1.5 s."""
+    bps = [0.0, *T_CLOSE, 0.5, *T_OPEN, T_END]
+    return _signal_table(
+        bps,
+        {
+            "av": av_s1,
+            "Qp": lambda t: np.full_like(t, QP),
+            "Pt": lambda t: np.zeros_like(t),
+        },
+    )
+
+
+def s2_input(q_max=60 * LPM, t_ramp=2.0):
+    """S2 as fmpy input: DCV closed, Qp 0 -> q_max over t_ramp and back over t_ramp."""
+    bps = [0.0, t_ramp, 2 * t_ramp]
+    return _signal_table(
+        bps,
+        {
+            "av": lambda t: np.zeros_like(t),
+            "Qp": lambda t: np.interp(t, bps, [0.0, q_max, 0.0]),
+            "Pt": lambda t: np.zeros_like(t),
+        },
+    )
+
+
+@dataclass
+class KeyFigures:
+    """MODEL.md section 9 key figures of an S1 trajectory (SI units)."""
+
+    P_open: float  # P just before the DCV closes (t = 0.1 s)
+    P_peak: float  # max P in [0.1, 0.5) s
+    t_peak: float
+    t_settle: float  # 2 % settling time
+    P_ss: float  # values at t = 0.9 s
+    P1_ss: float
+    P2_ss: float
+    x_ss: float
+    y_ss: float
+    P_end: float  # at t = 1.5 s: reseated, DCV open again
+    x_end: float
+    y_end: float
+
+    def table(self) -> str:
+        d = asdict(self)
+        parts = []
+        for k, v in d.items():
+            if k.startswith("P"):
+                parts.append(f"{k}={v / BAR:.4f} bar")
+            elif k.startswith("t"):
+                parts.append(f"{k}={v:.5f} s")
+            else:
+                parts.append(f"{k}={v / MM:.5f} mm")
+        return ", ".join(parts)
+
+
+def _at(t, y, t0):
+    """y at the sample nearest to t0 (the grids used contain t0)."""
+    i = int(np.argmin(np.abs(t - t0)))
+    if abs(t[i] - t0) > 1e-9 + 1e-9 * abs(t0):
+        raise ValueError(f"t = {t0} is not on the output grid (nearest {t[i]})")
+    return float(y[i])
+
+
+def key_figures(t, P, P1, P2, x, y) -> KeyFigures:
+    """MODEL.md's definitions on a sampled S1 trajectory.
+
+    2 % settling time: the last sample time after 0.1 s (and before the DCV reopens at 1.0 s,
+    where P leaves the band by design) at which |P - P(0.9)| > 0.02 P(0.9).
+    """
+    t = np.asarray(t, dtype=float)
+    P = np.asarray(P, dtype=float)
+    P_ss = _at(t, P, T_STEADY)
+    loaded = (t > T_CLOSE[0]) & (t < 0.5)
+    i_peak = np.flatnonzero(loaded)[int(np.argmax(P[loaded]))]
+    window = (t > T_CLOSE[0]) & (t < T_OPEN[0])
+    outside = window & (np.abs(P - P_ss) > 0.02 * P_ss)
+    t_settle = float(t[outside][-1]) if outside.any() else T_CLOSE[0]
+    return KeyFigures(
+        P_open=_at(t, P, T_CLOSE[0]),
+        P_peak=float(P[i_peak]),
+        t_peak=float(t[i_peak]),
+        t_settle=t_settle,
+        P_ss=P_ss,
+        P1_ss=_at(t, P1, T_STEADY),
+        P2_ss=_at(t, P2, T_STEADY),
+        x_ss=_at(t, x, T_STEADY),
+        y_ss=_at(t, y, T_STEADY),
+        P_end=_at(t, P, T_END),
+        x_end=_at(t, x, T_END),
+        y_end=_at(t, y, T_END),
+    )
+
+
+def on_ms_grid(t, tol=1e-9):
+    """Integer millisecond indices of the samples of t that lie on the 1 ms grid."""
+    t = np.asarray(t, dtype=float)
+    k = np.rint(t / 1e-3)
+    keep = np.abs(t - k * 1e-3) < tol
+    return k[keep].astype(int), keep
+
+
+def run_rust_s1(csv_path: Path):
+    """Runs the crate's scenario runner (`scenarios s1 --csv`), returns (columns, stdout)."""
+    if not SCENARIOS.exists():
+        raise FileNotFoundError(
+            f"{SCENARIOS} is missing: build it with `cargo build --release --bin scenarios`"
+        )
+    out = subprocess.run(
+        [str(SCENARIOS), "s1", "--csv", str(csv_path)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    if out.returncode != 0:
+        raise RuntimeError(f"`scenarios s1 --csv` failed ({out.returncode}):\n{out.stderr}")
+    data = np.genfromtxt(csv_path, delimiter=",", names=True)
+    return data, out.stdout
+
+
+class LogCapture:
+    """An fmpy logger callback (fmi2CallbackLogger signature) that keeps every message."""
+
+    def __init__(self):
+        self.messages: list[tuple[int, str, str]] = []
+
+    def __call__(self, component, instance_name, status, category, message):
+        self.messages.append(
+            (
+                int(status),
+                (category or b"").decode("utf-8", "replace"),
+                (message or b"").decode("utf-8", "replace"),
+            )
+        )
+
+    def clear(self):
+        self.messages.clear()
+
+    def text(self) -> str:
+        return "\n".join(f"[{s}] {c}: {m}" for s, c, m in self.messages)
+
+
+class Slave:
+    """A manual co-simulation loop over one instance of the FMU (fmpy FMU2Slave).
+
+    `start` are start values set in Instantiated state (parameters, inputs).
+    """
+
+    def __init__(self, unzipdir, md, name="pv", logger=None, debug_logging=False):
+        from ctypes import byref
+
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (
+            FMU2Slave,
+            fmi2CallbackAllocateMemoryTYPE,
+            fmi2CallbackFreeMemoryTYPE,
+            fmi2CallbackFunctions,
+            fmi2CallbackLoggerTYPE,
+        )
+
+        self.md = md
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.fmu = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=str(unzipdir),
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        callbacks = None
+        if logger is not None:
+            callbacks = fmi2CallbackFunctions()
+            callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+            callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+            callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+            from fmpy.logging import addLoggerProxy
+
+            # formats the FMU's "%s" + arguments in C before the Python callback sees it
+            addLoggerProxy(byref(callbacks))
+        self.fmu.instantiate(callbacks=callbacks, loggingOn=debug_logging)
+        self.t = 0.0
+
+    def refs(self, names):
+        return [self.vr[n] for n in names]
+
+    def set(self, **values):
+        names = list(values)
+        self.fmu.setReal(self.refs(names), [float(values[n]) for n in names])
+
+    def get(self, *names):
+        return self.fmu.getReal(self.refs(names))
+
+    def init(self, t0=0.0, tolerance=None, stop=None, **start):
+        self.fmu.setupExperiment(tolerance=tolerance, startTime=t0, stopTime=stop)
+        if start:
+            self.set(**start)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.t = t0
+
+    def step(self, h, t=None):
+        """One DoStep from t (default: the end of the previous step) to t + h."""
+        t = self.t if t is None else t
+        self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        self.t = t + h
+
+    def free(self):
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()
+
+
+def linear_fit(x, y):
+    """Least-squares line y = a + b x: returns (a, b, max |residual|)."""
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    b, a = np.polyfit(x, y, 1)
+    return float(a), float(b), float(np.max(np.abs(y - (a + b * x))))
+
+
+def fmt_bar(p):
+    return f"{p / BAR:.4f} bar"
+
+
+def isclose_rel(a, b, rel):
+    return math.isclose(a, b, rel_tol=rel)
