@@ -92,12 +92,18 @@ fn is_guid(g: &str) -> bool {
     };
     let groups: Vec<&str> = inner.split('-').collect();
     groups.len() == 5
-        && groups.iter().zip([8, 4, 4, 4, 12]).all(|(g, n)| g.len() == n && g.chars().all(|c| c.is_ascii_hexdigit()))
+        && groups
+            .iter()
+            .zip([8, 4, 4, 4, 12])
+            .all(|(g, n)| g.len() == n && g.chars().all(|c| c.is_ascii_hexdigit()))
 }
 
 /// FMI 2.0 table of section 2.2.7: the default `initial` and the allowed ones
 /// for a causality/variability pair; `None` if the pair is illegal.
-fn initial_rule(causality: &str, variability: &str) -> Option<(Option<&'static str>, &'static [&'static str])> {
+fn initial_rule(
+    causality: &str,
+    variability: &str,
+) -> Option<(Option<&'static str>, &'static [&'static str])> {
     const EXACT: &[&str] = &["exact"];
     const CALC_APPROX: &[&str] = &["calculated", "approx"];
     const ALL: &[&str] = &["calculated", "exact", "approx"];
@@ -136,13 +142,26 @@ impl Ctx {
     }
 }
 
-fn variable(ctx: &mut Ctx, index: usize, sv: &ScalarVariable, units: &BTreeMap<String, Vec<String>>, types: &BTreeMap<String, (Option<String>, Option<String>)>) -> Var {
+fn variable(
+    ctx: &mut Ctx,
+    index: usize,
+    sv: &ScalarVariable,
+    units: &BTreeMap<String, Vec<String>>,
+    types: &BTreeMap<String, (Option<String>, Option<String>)>,
+) -> Var {
     let name = sv.name.clone();
     let at = format!("variable `{name}` (index {index})");
-    let vr = sv.value_reference.trim().parse::<u32>().unwrap_or_else(|_| {
-        ctx.bad(format!("{at}: valueReference `{}` is not an unsigned integer", sv.value_reference));
-        u32::MAX
-    });
+    let vr = sv
+        .value_reference
+        .trim()
+        .parse::<u32>()
+        .unwrap_or_else(|_| {
+            ctx.bad(format!(
+                "{at}: valueReference `{}` is not an unsigned integer",
+                sv.value_reference
+            ));
+            u32::MAX
+        });
     let description = match &sv.description {
         Some(d) if !d.trim().is_empty() => d.clone(),
         _ => {
@@ -151,7 +170,10 @@ fn variable(ctx: &mut Ctx, index: usize, sv: &ScalarVariable, units: &BTreeMap<S
         }
     };
     let causality = sv.causality.clone().unwrap_or_else(|| "local".into());
-    let variability = sv.variability.clone().unwrap_or_else(|| "continuous".into());
+    let variability = sv
+        .variability
+        .clone()
+        .unwrap_or_else(|| "continuous".into());
     let kinds = [
         (sv.real.is_some(), Type::Real),
         (sv.integer.is_some(), Type::Integer),
@@ -163,7 +185,9 @@ fn variable(ctx: &mut Ctx, index: usize, sv: &ScalarVariable, units: &BTreeMap<S
     let ty = if present.len() == 1 {
         present[0]
     } else {
-        ctx.bad(format!("{at}: must have exactly one of Real/Integer/Boolean/String/Enumeration"));
+        ctx.bad(format!(
+            "{at}: must have exactly one of Real/Integer/Boolean/String/Enumeration"
+        ));
         Type::Real
     };
     if ty != Type::Real && variability == "continuous" {
@@ -171,7 +195,9 @@ fn variable(ctx: &mut Ctx, index: usize, sv: &ScalarVariable, units: &BTreeMap<S
     }
     let initial = match initial_rule(&causality, &variability) {
         None => {
-            ctx.bad(format!("{at}: causality=\"{causality}\" with variability=\"{variability}\" is not allowed"));
+            ctx.bad(format!(
+                "{at}: causality=\"{causality}\" with variability=\"{variability}\" is not allowed"
+            ));
             sv.initial.clone()
         }
         Some((default, allowed)) => match &sv.initial {
@@ -192,13 +218,18 @@ fn variable(ctx: &mut Ctx, index: usize, sv: &ScalarVariable, units: &BTreeMap<S
         Type::String => sv.string.as_ref().and_then(|r| r.start.clone()),
         Type::Enumeration => sv.enumeration.as_ref().and_then(|r| r.start.clone()),
     };
-    let needs_start = matches!(initial.as_deref(), Some("exact" | "approx")) || causality == "input";
+    let needs_start =
+        matches!(initial.as_deref(), Some("exact" | "approx")) || causality == "input";
     let forbids_start = initial.as_deref() == Some("calculated") || causality == "independent";
     if needs_start && raw_start.is_none() {
-        ctx.bad(format!("{at}: needs a start value (initial {initial:?}, causality {causality})"));
+        ctx.bad(format!(
+            "{at}: needs a start value (initial {initial:?}, causality {causality})"
+        ));
     }
     if forbids_start && raw_start.is_some() {
-        ctx.bad(format!("{at}: must not have a start value (initial {initial:?}, causality {causality})"));
+        ctx.bad(format!(
+            "{at}: must not have a start value (initial {initial:?}, causality {causality})"
+        ));
     }
     let start = raw_start.and_then(|s| {
         let parsed = match ty {
@@ -216,30 +247,39 @@ fn variable(ctx: &mut Ctx, index: usize, sv: &ScalarVariable, units: &BTreeMap<S
         }
         parsed
     });
-    let (mut unit, mut display_unit, mut min, mut max, mut nominal, mut derivative) = (None, None, None, None, None, None);
+    let (mut unit, mut display_unit, mut min, mut max, mut nominal, mut derivative) =
+        (None, None, None, None, None, None);
     if let Some(r) = &sv.real {
         let declared = r.declared_type.as_ref().map(|t| {
             types.get(t).cloned().unwrap_or_else(|| {
-                ctx.bad(format!("{at}: declaredType `{t}` is not a Real SimpleType of TypeDefinitions"));
+                ctx.bad(format!(
+                    "{at}: declaredType `{t}` is not a Real SimpleType of TypeDefinitions"
+                ));
                 (None, None)
             })
         });
         let (dt_unit, dt_display) = declared.clone().unwrap_or((None, None));
         if let (Some(u), Some(du)) = (&r.unit, &dt_unit) {
             if u != du {
-                ctx.bad(format!("{at}: unit `{u}` differs from the unit `{du}` of its declaredType"));
+                ctx.bad(format!(
+                    "{at}: unit `{u}` differs from the unit `{du}` of its declaredType"
+                ));
             }
         }
         unit = r.unit.clone().or(dt_unit);
         display_unit = r.display_unit.clone().or(dt_display);
         match &unit {
-            None => ctx.bad(format!("{at}: a Real without a unit (give unit=\"1\" for a dimensionless one)")),
+            None => ctx.bad(format!(
+                "{at}: a Real without a unit (give unit=\"1\" for a dimensionless one)"
+            )),
             Some(u) => match units.get(u) {
                 None => ctx.bad(format!("{at}: unit `{u}` is not in UnitDefinitions")),
                 Some(displays) => {
                     if let Some(d) = &display_unit {
                         if !displays.contains(d) {
-                            ctx.bad(format!("{at}: displayUnit `{d}` is not a DisplayUnit of `{u}`"));
+                            ctx.bad(format!(
+                                "{at}: displayUnit `{d}` is not a DisplayUnit of `{u}`"
+                            ));
                         }
                     }
                 }
@@ -269,7 +309,9 @@ fn variable(ctx: &mut Ctx, index: usize, sv: &ScalarVariable, units: &BTreeMap<S
         }
         if let Some(Start::Real(s)) = start {
             if min.is_some_and(|lo| s < lo) || max.is_some_and(|hi| s > hi) {
-                ctx.bad(format!("{at}: start {s} is outside [min, max] = [{min:?}, {max:?}]"));
+                ctx.bad(format!(
+                    "{at}: start {s} is outside [min, max] = [{min:?}, {max:?}]"
+                ));
             }
         }
         derivative = r.derivative.as_ref().and_then(|d| {
@@ -282,10 +324,14 @@ fn variable(ctx: &mut Ctx, index: usize, sv: &ScalarVariable, units: &BTreeMap<S
     }
     if let Some((lo, hi, what)) = vr_range(ty, &causality) {
         if vr != u32::MAX && !(lo..=hi).contains(&vr) {
-            ctx.bad(format!("{at}: valueReference {vr} is outside {lo}-{hi}, the range of the {what}"));
+            ctx.bad(format!(
+                "{at}: valueReference {vr} is outside {lo}-{hi}, the range of the {what}"
+            ));
         }
     } else {
-        ctx.bad(format!("{at}: a {ty:?} {causality} has no value-reference range in the layout"));
+        ctx.bad(format!(
+            "{at}: a {ty:?} {causality} has no value-reference range in the layout"
+        ));
     }
     Var {
         index,
@@ -312,7 +358,9 @@ fn indices(ctx: &mut Ctx, s: &str, at: &str, n: usize) -> Vec<usize> {
     for t in s.split_whitespace() {
         match t.parse::<usize>() {
             Ok(i) if (1..=n).contains(&i) => out.push(i),
-            _ => ctx.bad(format!("{at}: `{t}` is not a ScalarVariable index in 1..={n}")),
+            _ => ctx.bad(format!(
+                "{at}: `{t}` is not a ScalarVariable index in 1..={n}"
+            )),
         }
     }
     if out.windows(2).any(|w| w[0] >= w[1]) {
@@ -347,7 +395,10 @@ fn unknowns(
             let deps = indices(ctx, d, &at, n);
             for &i in &deps {
                 if !is_known(&vars[i - 1]) {
-                    ctx.bad(format!("{at}: may not depend on `{}` (not a known of {what})", vars[i - 1].name));
+                    ctx.bad(format!(
+                        "{at}: may not depend on `{}` (not a known of {what})",
+                        vars[i - 1].name
+                    ));
                 }
             }
             let ks: Vec<String> = match &u.dependencies_kind {
@@ -355,11 +406,17 @@ fn unknowns(
                 Some(k) => k.split_whitespace().map(str::to_string).collect(),
             };
             if ks.len() != deps.len() {
-                ctx.bad(format!("{at}: {} dependencies but {} dependenciesKind", deps.len(), ks.len()));
+                ctx.bad(format!(
+                    "{at}: {} dependencies but {} dependenciesKind",
+                    deps.len(),
+                    ks.len()
+                ));
             }
             for k in &ks {
                 if !kinds.contains(&k.as_str()) {
-                    ctx.bad(format!("{at}: dependenciesKind `{k}` not allowed here (allowed: {kinds:?})"));
+                    ctx.bad(format!(
+                        "{at}: dependenciesKind `{k}` not allowed here (allowed: {kinds:?})"
+                    ));
                 }
             }
             deps.into_iter().zip(ks).collect::<Vec<_>>()
@@ -367,10 +424,15 @@ fn unknowns(
         if u.dependencies.is_none() && u.dependencies_kind.is_some() {
             ctx.bad(format!("{at}: dependenciesKind without dependencies"));
         }
-        out.push(Unknown { index, dependencies });
+        out.push(Unknown {
+            index,
+            dependencies,
+        });
     }
     if out.windows(2).any(|w| w[0].index >= w[1].index) {
-        ctx.bad(format!("ModelStructure/{what}: the Unknowns must be in strictly ascending index order"));
+        ctx.bad(format!(
+            "ModelStructure/{what}: the Unknowns must be in strictly ascending index order"
+        ));
     }
     out
 }
@@ -381,13 +443,22 @@ fn same_set(ctx: &mut Ctx, what: &str, got: &[Unknown], expected: &BTreeSet<usiz
     let missing: Vec<String> = expected.difference(&got).map(name).collect();
     let extra: Vec<String> = got.difference(expected).map(name).collect();
     if !missing.is_empty() || !extra.is_empty() {
-        ctx.bad(format!("ModelStructure/{what}: missing {missing:?}, not allowed {extra:?}"));
+        ctx.bad(format!(
+            "ModelStructure/{what}: missing {missing:?}, not allowed {extra:?}"
+        ));
     }
 }
 
 /// All the checks; `Err` lists every problem.
-pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(String, f64)], crate_name: &str) -> Result<Checked, Vec<String>> {
-    let mut ctx = Ctx { problems: Vec::new() };
+pub fn check(
+    md: &ModelDescription,
+    specs: &[SpecEntry],
+    input_defaults: &[(String, f64)],
+    crate_name: &str,
+) -> Result<Checked, Vec<String>> {
+    let mut ctx = Ctx {
+        problems: Vec::new(),
+    };
     let c = &mut ctx;
 
     // The header.
@@ -395,9 +466,16 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
         c.bad(format!("fmiVersion is `{}`, not `2.0`", md.fmi_version));
     }
     if !is_guid(&md.guid) {
-        c.bad(format!("guid `{}` is not of the form {{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}}", md.guid));
+        c.bad(format!(
+            "guid `{}` is not of the form {{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}}",
+            md.guid
+        ));
     }
-    if md.description.as_deref().map_or(true, |d| d.trim().is_empty()) {
+    if md
+        .description
+        .as_deref()
+        .is_none_or(|d| d.trim().is_empty())
+    {
         c.bad("fmiModelDescription has no description".into());
     }
     if md.version.is_none() {
@@ -406,7 +484,13 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
     if md.variable_naming_convention.as_deref() != Some("flat") {
         c.bad("variableNamingConvention must be \"flat\"".into());
     }
-    if md.number_of_event_indicators.as_deref().map(str::trim).unwrap_or("0") != "0" {
+    if md
+        .number_of_event_indicators
+        .as_deref()
+        .map(str::trim)
+        .unwrap_or("0")
+        != "0"
+    {
         c.bad("numberOfEventIndicators must be 0 (the valve has no events)".into());
     }
     let model_identifier = match &md.co_simulation {
@@ -424,19 +508,24 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
     }
     if let Some(me) = &md.model_exchange {
         if me.model_identifier != model_identifier {
-            c.bad("ModelExchange and CoSimulation must share the modelIdentifier (one binary)".into());
+            c.bad(
+                "ModelExchange and CoSimulation must share the modelIdentifier (one binary)".into(),
+            );
         }
     }
 
     // DefaultExperiment.
-    let (mut start_time, mut stop_time, mut tolerance, mut step_size) = (f64::NAN, f64::NAN, f64::NAN, f64::NAN);
+    let (mut start_time, mut stop_time, mut tolerance, mut step_size) =
+        (f64::NAN, f64::NAN, f64::NAN, f64::NAN);
     match &md.default_experiment {
         None => c.bad("no <DefaultExperiment>".into()),
         Some(de) => {
             let mut get = |s: &Option<String>, what: &str| match s.as_deref().and_then(num) {
                 Some(v) => v,
                 None => {
-                    c.bad(format!("DefaultExperiment: {what} missing or not a finite number"));
+                    c.bad(format!(
+                        "DefaultExperiment: {what} missing or not a finite number"
+                    ));
                     f64::NAN
                 }
             };
@@ -444,7 +533,9 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
             stop_time = get(&de.stop_time, "stopTime");
             tolerance = get(&de.tolerance, "tolerance");
             step_size = get(&de.step_size, "stepSize");
-            if !(start_time < stop_time) || !(tolerance > 0.0 && tolerance < 1.0) || !(step_size > 0.0) {
+            let ok =
+                start_time < stop_time && tolerance > 0.0 && tolerance < 1.0 && step_size > 0.0;
+            if !ok {
                 c.bad(format!(
                     "DefaultExperiment: need startTime < stopTime, 0 < tolerance < 1, stepSize > 0 (got {start_time}, {stop_time}, {tolerance}, {step_size})"
                 ));
@@ -454,11 +545,22 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
 
     // LogCategories.
     let mut log_categories = Vec::new();
-    for cat in md.log_categories.as_ref().map(|l| l.categories.as_slice()).unwrap_or(&[]) {
-        if log_categories.iter().any(|(n, _): &(String, String)| *n == cat.name) {
+    for cat in md
+        .log_categories
+        .as_ref()
+        .map(|l| l.categories.as_slice())
+        .unwrap_or(&[])
+    {
+        if log_categories
+            .iter()
+            .any(|(n, _): &(String, String)| *n == cat.name)
+        {
             c.bad(format!("LogCategories: `{}` twice", cat.name));
         }
-        log_categories.push((cat.name.clone(), cat.description.clone().unwrap_or_default()));
+        log_categories.push((
+            cat.name.clone(),
+            cat.description.clone().unwrap_or_default(),
+        ));
     }
     if log_categories.is_empty() {
         c.bad("no LogCategories".into());
@@ -466,14 +568,31 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
 
     // UnitDefinitions and TypeDefinitions.
     let mut units: BTreeMap<String, Vec<String>> = BTreeMap::new();
-    for u in md.unit_definitions.as_ref().map(|u| u.units.as_slice()).unwrap_or(&[]) {
+    for u in md
+        .unit_definitions
+        .as_ref()
+        .map(|u| u.units.as_slice())
+        .unwrap_or(&[])
+    {
         if units.contains_key(&u.name) {
             c.bad(format!("UnitDefinitions: unit `{}` twice", u.name));
         }
         match &u.base_unit {
-            None => c.bad(format!("UnitDefinitions: unit `{}` has no BaseUnit", u.name)),
+            None => c.bad(format!(
+                "UnitDefinitions: unit `{}` has no BaseUnit",
+                u.name
+            )),
             Some(b) => {
-                for (what, e) in [("kg", &b.kg), ("m", &b.m), ("s", &b.s), ("A", &b.a), ("K", &b.k), ("mol", &b.mol), ("cd", &b.cd), ("rad", &b.rad)] {
+                for (what, e) in [
+                    ("kg", &b.kg),
+                    ("m", &b.m),
+                    ("s", &b.s),
+                    ("A", &b.a),
+                    ("K", &b.k),
+                    ("mol", &b.mol),
+                    ("cd", &b.cd),
+                    ("rad", &b.rad),
+                ] {
                     if let Some(e) = e {
                         if e.trim().parse::<i32>().is_err() {
                             c.bad(format!("UnitDefinitions: unit `{}`: exponent {what}=`{e}` is not an integer", u.name));
@@ -482,25 +601,44 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
                 }
                 for (what, v) in [("factor", &b.factor), ("offset", &b.offset)] {
                     if v.as_deref().is_some_and(|v| num(v).is_none()) {
-                        c.bad(format!("UnitDefinitions: unit `{}`: BaseUnit {what} is not a number", u.name));
+                        c.bad(format!(
+                            "UnitDefinitions: unit `{}`: BaseUnit {what} is not a number",
+                            u.name
+                        ));
                     }
                 }
             }
         }
         for d in &u.display_units {
             let factor = d.factor.as_deref().map_or(Some(1.0), num);
-            if !factor.is_some_and(|f| f != 0.0) || d.offset.as_deref().is_some_and(|o| num(o).is_none()) {
-                c.bad(format!("UnitDefinitions: display unit `{}` of `{}`: bad factor or offset", d.name, u.name));
+            if !factor.is_some_and(|f| f != 0.0)
+                || d.offset.as_deref().is_some_and(|o| num(o).is_none())
+            {
+                c.bad(format!(
+                    "UnitDefinitions: display unit `{}` of `{}`: bad factor or offset",
+                    d.name, u.name
+                ));
             }
         }
-        units.insert(u.name.clone(), u.display_units.iter().map(|d| d.name.clone()).collect());
+        units.insert(
+            u.name.clone(),
+            u.display_units.iter().map(|d| d.name.clone()).collect(),
+        );
     }
     let mut types: BTreeMap<String, (Option<String>, Option<String>)> = BTreeMap::new();
-    for t in md.type_definitions.as_ref().map(|t| t.simple_types.as_slice()).unwrap_or(&[]) {
+    for t in md
+        .type_definitions
+        .as_ref()
+        .map(|t| t.simple_types.as_slice())
+        .unwrap_or(&[])
+    {
         if let Some(r) = &t.real {
             if let Some(u) = &r.unit {
                 match units.get(u) {
-                    None => c.bad(format!("TypeDefinitions: `{}`: unit `{u}` is not in UnitDefinitions", t.name)),
+                    None => c.bad(format!(
+                        "TypeDefinitions: `{}`: unit `{u}` is not in UnitDefinitions",
+                        t.name
+                    )),
                     Some(ds) => {
                         if let Some(d) = &r.display_unit {
                             if !ds.contains(d) {
@@ -528,7 +666,10 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
     let mut by_vr: BTreeMap<u32, &Var> = BTreeMap::new();
     for v in &vars {
         if let Some(p) = by_name.insert(&v.name, v) {
-            c.bad(format!("variable name `{}` used twice (indices {} and {})", v.name, p.index, v.index));
+            c.bad(format!(
+                "variable name `{}` used twice (indices {} and {})",
+                v.name, p.index, v.index
+            ));
         }
         if let Some(p) = by_vr.insert(v.vr, v) {
             c.bad(format!(
@@ -542,13 +683,24 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
     let mut states: BTreeSet<usize> = BTreeSet::new();
     for v in &vars {
         if let Some(s) = v.derivative {
-            if s == 0 || s > vars.len() || vars[s - 1].ty != Type::Real || vars[s - 1].variability != "continuous" {
-                c.bad(format!("`{}`: derivative=\"{s}\" is not the index of a continuous Real", v.name));
+            if s == 0
+                || s > vars.len()
+                || vars[s - 1].ty != Type::Real
+                || vars[s - 1].variability != "continuous"
+            {
+                c.bad(format!(
+                    "`{}`: derivative=\"{s}\" is not the index of a continuous Real",
+                    v.name
+                ));
             } else {
                 states.insert(s);
                 let expected = format!("der({})", vars[s - 1].name);
                 if v.name != expected {
-                    c.bad(format!("`{}` is the derivative of `{}`: name it `{expected}`", v.name, vars[s - 1].name));
+                    c.bad(format!(
+                        "`{}` is the derivative of `{}`: name it `{expected}`",
+                        v.name,
+                        vars[s - 1].name
+                    ));
                 }
             }
         }
@@ -563,10 +715,22 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
         } else if INPUTS.contains(&n) {
             Some((Type::Real, "input", "an input (MODEL.md section 2)"))
         } else if param_names.contains(&n) {
-            Some((Type::Real, "parameter", "a parameter (MODEL.md section 8, PARAM_SPECS)"))
+            Some((
+                Type::Real,
+                "parameter",
+                "a parameter (MODEL.md section 8, PARAM_SPECS)",
+            ))
         } else if n == STEADY_INIT {
-            Some((Type::Boolean, "parameter", "the Boolean parameter of MODEL.md section 8"))
-        } else if n.strip_prefix("der(").and_then(|s| s.strip_suffix(')')).is_some_and(|s| STATES.contains(&s)) {
+            Some((
+                Type::Boolean,
+                "parameter",
+                "the Boolean parameter of MODEL.md section 8",
+            ))
+        } else if n
+            .strip_prefix("der(")
+            .and_then(|s| s.strip_suffix(')'))
+            .is_some_and(|s| STATES.contains(&s))
+        {
             Some((Type::Real, "local", "a state derivative"))
         } else {
             None
@@ -580,36 +744,60 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
             }
         }
     }
-    for n in STATES.iter().chain(&FLOWS).chain(&INPUTS).chain(&param_names).chain(&[STEADY_INIT]) {
+    for n in STATES
+        .iter()
+        .chain(&FLOWS)
+        .chain(&INPUTS)
+        .chain(&param_names)
+        .chain(&[STEADY_INIT])
+    {
         if !by_name.contains_key(n) {
-            c.bad(format!("`{n}` (MODEL.md / the model code) has no ScalarVariable in the XML"));
+            c.bad(format!(
+                "`{n}` (MODEL.md / the model code) has no ScalarVariable in the XML"
+            ));
         }
     }
     if let Some(v) = by_name.get(STEADY_INIT) {
         if v.variability != "fixed" || v.start != Some(Start::Boolean(false)) {
-            c.bad(format!("`{STEADY_INIT}` must be fixed with start=\"false\" (MODEL.md section 8)"));
+            c.bad(format!(
+                "`{STEADY_INIT}` must be fixed with start=\"false\" (MODEL.md section 8)"
+            ));
         }
     }
     for v in vars.iter().filter(|v| v.causality == "output") {
         if v.variability != "continuous" || v.initial.as_deref() != Some("calculated") {
-            c.bad(format!("output `{}` must be continuous with initial=\"calculated\" (computed by the FMU)", v.name));
+            c.bad(format!(
+                "output `{}` must be continuous with initial=\"calculated\" (computed by the FMU)",
+                v.name
+            ));
         }
     }
 
     // Parameters against PARAM_SPECS (scanned from src/model/params.rs).
     for s in specs {
-        let Some(v) = by_name.get(s.name.as_str()) else { continue };
+        let Some(v) = by_name.get(s.name.as_str()) else {
+            continue;
+        };
         let at = format!("parameter `{}`", s.name);
         match &v.start {
             Some(Start::Real(x)) if *x == s.default => {}
-            other => c.bad(format!("{at}: XML start {other:?} differs from the code's default {:e} (PARAM_SPECS)", s.default)),
+            other => c.bad(format!(
+                "{at}: XML start {other:?} differs from the code's default {} (PARAM_SPECS)",
+                s.default
+            )),
         }
         if v.unit.as_deref() != Some(s.unit.as_str()) {
-            c.bad(format!("{at}: XML unit {:?} differs from the code's unit \"{}\" (PARAM_SPECS)", v.unit, s.unit));
+            c.bad(format!(
+                "{at}: XML unit {:?} differs from the code's unit \"{}\" (PARAM_SPECS)",
+                v.unit, s.unit
+            ));
         }
         let want = if s.tunable { "tunable" } else { "fixed" };
         if v.variability != want {
-            c.bad(format!("{at}: variability \"{}\" but PARAM_SPECS says {want}", v.variability));
+            c.bad(format!(
+                "{at}: variability \"{}\" but PARAM_SPECS says {want}",
+                v.variability
+            ));
         }
     }
     // Inputs against Inputs::default() (scanned from src/model/state.rs).
@@ -617,10 +805,14 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
     for (name, value) in input_defaults {
         seen.insert(name.as_str());
         match by_name.get(name.as_str()) {
-            None => c.bad(format!("input `{name}` of Inputs::default() has no ScalarVariable")),
+            None => c.bad(format!(
+                "input `{name}` of Inputs::default() has no ScalarVariable"
+            )),
             Some(v) => match &v.start {
                 Some(Start::Real(x)) if x == value => {}
-                other => c.bad(format!("input `{name}`: XML start {other:?} differs from Inputs::default() {value:e}")),
+                other => c.bad(format!(
+                    "input `{name}`: XML start {other:?} differs from Inputs::default() {value}"
+                )),
             },
         }
     }
@@ -636,22 +828,53 @@ pub fn check(md: &ModelDescription, specs: &[SpecEntry], input_defaults: &[(Stri
     let is_state = |v: &Var| states.contains(&v.index);
     // Outputs and Derivatives: knowns are the inputs and the continuous states (FMI 2.0 2.2.8).
     let dyn_known = |v: &Var| v.causality == "input" || v.causality == "independent" || is_state(v);
-    let outputs = unknowns(c, ms.outputs.as_ref(), "Outputs", &vars, &output_kinds, &dyn_known);
-    let expected: BTreeSet<usize> = vars.iter().filter(|v| v.causality == "output").map(|v| v.index).collect();
+    let outputs = unknowns(
+        c,
+        ms.outputs.as_ref(),
+        "Outputs",
+        &vars,
+        &output_kinds,
+        &dyn_known,
+    );
+    let expected: BTreeSet<usize> = vars
+        .iter()
+        .filter(|v| v.causality == "output")
+        .map(|v| v.index)
+        .collect();
     same_set(c, "Outputs", &outputs, &expected, &vars);
-    let derivatives = unknowns(c, ms.derivatives.as_ref(), "Derivatives", &vars, &output_kinds, &dyn_known);
-    let expected: BTreeSet<usize> = vars.iter().filter(|v| v.derivative.is_some()).map(|v| v.index).collect();
+    let derivatives = unknowns(
+        c,
+        ms.derivatives.as_ref(),
+        "Derivatives",
+        &vars,
+        &output_kinds,
+        &dyn_known,
+    );
+    let expected: BTreeSet<usize> = vars
+        .iter()
+        .filter(|v| v.derivative.is_some())
+        .map(|v| v.index)
+        .collect();
     same_set(c, "Derivatives", &derivatives, &expected, &vars);
     // InitialUnknowns: knowns are inputs, parameters, states with initial exact.
     let init_known = |v: &Var| {
         matches!(v.causality.as_str(), "input" | "parameter" | "independent")
             || (is_state(v) && v.initial.as_deref() == Some("exact"))
     };
-    let initial_unknowns = unknowns(c, ms.initial_unknowns.as_ref(), "InitialUnknowns", &vars, &["dependent", "constant"], &init_known);
+    let initial_unknowns = unknowns(
+        c,
+        ms.initial_unknowns.as_ref(),
+        "InitialUnknowns",
+        &vars,
+        &["dependent", "constant"],
+        &init_known,
+    );
     let approx_calc = |v: &Var| matches!(v.initial.as_deref(), Some("approx" | "calculated"));
     let mut expected: BTreeSet<usize> = vars
         .iter()
-        .filter(|v| (v.causality == "output" && approx_calc(v)) || v.causality == "calculatedParameter")
+        .filter(|v| {
+            (v.causality == "output" && approx_calc(v)) || v.causality == "calculatedParameter"
+        })
         .map(|v| v.index)
         .collect();
     for v in vars.iter().filter(|v| v.derivative.is_some()) {

@@ -43,8 +43,6 @@ pub struct ModelDescription {
 pub struct Interface {
     #[serde(rename = "@modelIdentifier")]
     pub model_identifier: String,
-    #[serde(rename = "@providesDirectionalDerivative")]
-    pub provides_directional_derivative: Option<String>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -204,8 +202,6 @@ pub struct RealVar {
 pub struct OtherVar {
     #[serde(rename = "@start")]
     pub start: Option<String>,
-    #[serde(rename = "@declaredType")]
-    pub declared_type: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -141,9 +141,10 @@
   </TypeDefinitions>
 
   <LogCategories>
-    <Category name="logEvents" description="Calls of the FMI functions, state changes, step results (verbose)"/>
+    <Category name="logEvents" description="Calls of the FMI functions and changes of the calling-sequence state (verbose)"/>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
-    <Category name="logStatusError" description="Messages of calls that return fmi2Error or fmi2Discard (invalid values, illegal call sequence, integration failures)"/>
+    <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard (a communication step the integrator could not complete)"/>
+    <Category name="logStatusError" description="Messages of calls that return fmi2Error (invalid values, illegal call sequence, failed initialisation)"/>
     <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
@@ -452,7 +453,8 @@
     <!-- Direct feedthrough in Co-Simulation (knowns: the inputs 15 av, 16 Qp, 17 Pt): the
          states have none; Q1 and Q2 are functions of the states alone; the flows to tank
          depend on Pt through P - Pt or P2 - Pt, Qv also on av. Ql = kl (P - Pt) is linear in
-         Pt with the fixed factor -kl. Qp enters only the derivative of P (1). -->
+         Pt with the fixed factor -kl. Qp enters only the derivative of P (1).
+         Model Exchange (issue 5) adds the states to these lists (Q1 on P and P1, ...). -->
     <Outputs>
       <Unknown index="1" dependencies=""/>
       <Unknown index="2" dependencies=""/>

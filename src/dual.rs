@@ -39,12 +39,12 @@ pub trait Scalar:
     fn recip(self) -> Self;
 
     /// `self * self`.
-    #[inline]
+    #[inline(always)]
     fn sq(self) -> Self {
         self * self
     }
     /// `max(self, 0)`, branching on the value.
-    #[inline]
+    #[inline(always)]
     fn max0(self) -> Self {
         if self.re() > 0.0 {
             self
@@ -53,7 +53,7 @@ pub trait Scalar:
         }
     }
     /// `min(self, 0)`, branching on the value.
-    #[inline]
+    #[inline(always)]
     fn min0(self) -> Self {
         if self.re() < 0.0 {
             self
@@ -62,7 +62,7 @@ pub trait Scalar:
         }
     }
     /// `clamp(self, lo, hi)`, branching on the value (constant outside).
-    #[inline]
+    #[inline(always)]
     fn clamp_re(self, lo: f64, hi: f64) -> Self {
         let v = self.re();
         if v < lo {
@@ -76,27 +76,27 @@ pub trait Scalar:
 }
 
 impl Scalar for f64 {
-    #[inline]
+    #[inline(always)]
     fn cst(v: f64) -> Self {
         v
     }
-    #[inline]
+    #[inline(always)]
     fn re(self) -> f64 {
         self
     }
-    #[inline]
+    #[inline(always)]
     fn sqrt(self) -> Self {
         f64::sqrt(self)
     }
-    #[inline]
+    #[inline(always)]
     fn tanh(self) -> Self {
         f64::tanh(self)
     }
-    #[inline]
+    #[inline(always)]
     fn abs(self) -> Self {
         f64::abs(self)
     }
-    #[inline]
+    #[inline(always)]
     fn recip(self) -> Self {
         1.0 / self
     }
@@ -111,13 +111,16 @@ pub struct Dual<const N: usize> {
 
 impl<const N: usize> Dual<N> {
     /// A constant (zero gradient).
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn cst(v: f64) -> Self {
-        Self { re: v, eps: [0.0; N] }
+        Self {
+            re: v,
+            eps: [0.0; N],
+        }
     }
     /// The `i`-th seed variable with value `v` (gradient = unit vector `i`).
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn var(v: f64, i: usize) -> Self {
         let mut eps = [0.0; N];
@@ -125,7 +128,7 @@ impl<const N: usize> Dual<N> {
         Self { re: v, eps }
     }
     /// `self.re` and gradient `d * self.eps` (chain rule for a unary function).
-    #[inline]
+    #[inline(always)]
     fn chain(self, re: f64, d: f64) -> Self {
         let mut eps = self.eps;
         for e in &mut eps {
@@ -137,7 +140,7 @@ impl<const N: usize> Dual<N> {
 
 impl<const N: usize> Add for Dual<N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn add(mut self, b: Self) -> Self {
         self.re += b.re;
         for i in 0..N {
@@ -149,7 +152,7 @@ impl<const N: usize> Add for Dual<N> {
 
 impl<const N: usize> Sub for Dual<N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn sub(mut self, b: Self) -> Self {
         self.re -= b.re;
         for i in 0..N {
@@ -161,33 +164,31 @@ impl<const N: usize> Sub for Dual<N> {
 
 impl<const N: usize> Mul for Dual<N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
+    #[allow(clippy::suspicious_arithmetic_impl)] // product rule
     fn mul(self, b: Self) -> Self {
-        let mut eps = [0.0; N];
-        for i in 0..N {
-            eps[i] = self.eps[i] * b.re + self.re * b.eps[i];
+        let eps = std::array::from_fn(|i| self.eps[i] * b.re + self.re * b.eps[i]);
+        Self {
+            re: self.re * b.re,
+            eps,
         }
-        Self { re: self.re * b.re, eps }
     }
 }
 
 impl<const N: usize> Div for Dual<N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn div(self, b: Self) -> Self {
         let re = self.re / b.re;
         let inv = 1.0 / b.re;
-        let mut eps = [0.0; N];
-        for i in 0..N {
-            eps[i] = (self.eps[i] - re * b.eps[i]) * inv;
-        }
+        let eps = std::array::from_fn(|i| (self.eps[i] - re * b.eps[i]) * inv);
         Self { re, eps }
     }
 }
 
 impl<const N: usize> Neg for Dual<N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn neg(mut self) -> Self {
         self.re = -self.re;
         for e in &mut self.eps {
@@ -199,7 +200,7 @@ impl<const N: usize> Neg for Dual<N> {
 
 impl<const N: usize> Add<f64> for Dual<N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn add(mut self, b: f64) -> Self {
         self.re += b;
         self
@@ -208,7 +209,7 @@ impl<const N: usize> Add<f64> for Dual<N> {
 
 impl<const N: usize> Sub<f64> for Dual<N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn sub(mut self, b: f64) -> Self {
         self.re -= b;
         self
@@ -217,7 +218,7 @@ impl<const N: usize> Sub<f64> for Dual<N> {
 
 impl<const N: usize> Mul<f64> for Dual<N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn mul(self, b: f64) -> Self {
         self.chain(self.re * b, b)
     }
@@ -225,7 +226,7 @@ impl<const N: usize> Mul<f64> for Dual<N> {
 
 impl<const N: usize> Div<f64> for Dual<N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn div(mut self, b: f64) -> Self {
         self.re /= b;
         for e in &mut self.eps {
@@ -237,7 +238,7 @@ impl<const N: usize> Div<f64> for Dual<N> {
 
 impl<const N: usize> Add<Dual<N>> for f64 {
     type Output = Dual<N>;
-    #[inline]
+    #[inline(always)]
     fn add(self, b: Dual<N>) -> Dual<N> {
         Dual::cst(self) + b
     }
@@ -245,7 +246,7 @@ impl<const N: usize> Add<Dual<N>> for f64 {
 
 impl<const N: usize> Sub<Dual<N>> for f64 {
     type Output = Dual<N>;
-    #[inline]
+    #[inline(always)]
     fn sub(self, b: Dual<N>) -> Dual<N> {
         Dual::cst(self) - b
     }
@@ -253,7 +254,7 @@ impl<const N: usize> Sub<Dual<N>> for f64 {
 
 impl<const N: usize> Mul<Dual<N>> for f64 {
     type Output = Dual<N>;
-    #[inline]
+    #[inline(always)]
     fn mul(self, b: Dual<N>) -> Dual<N> {
         b.chain(self * b.re, self)
     }
@@ -261,32 +262,32 @@ impl<const N: usize> Mul<Dual<N>> for f64 {
 
 impl<const N: usize> Div<Dual<N>> for f64 {
     type Output = Dual<N>;
-    #[inline]
+    #[inline(always)]
     fn div(self, b: Dual<N>) -> Dual<N> {
         Dual::cst(self) / b
     }
 }
 
 impl<const N: usize> Scalar for Dual<N> {
-    #[inline]
+    #[inline(always)]
     fn cst(v: f64) -> Self {
         Dual::cst(v)
     }
-    #[inline]
+    #[inline(always)]
     fn re(self) -> f64 {
         self.re
     }
-    #[inline]
+    #[inline(always)]
     fn sqrt(self) -> Self {
         let s = self.re.sqrt();
         self.chain(s, 0.5 / s)
     }
-    #[inline]
+    #[inline(always)]
     fn tanh(self) -> Self {
         let t = self.re.tanh();
         self.chain(t, 1.0 - t * t)
     }
-    #[inline]
+    #[inline(always)]
     fn abs(self) -> Self {
         if self.re < 0.0 {
             -self
@@ -294,7 +295,7 @@ impl<const N: usize> Scalar for Dual<N> {
             self
         }
     }
-    #[inline]
+    #[inline(always)]
     fn recip(self) -> Self {
         let r = 1.0 / self.re;
         self.chain(r, -r * r)
@@ -317,7 +318,10 @@ mod tests {
         let fa = (g(a + ha, b) - g(a - ha, b)) / (2.0 * ha);
         let fb = (g(a, b + hb) - g(a, b - hb)) / (2.0 * hb);
         for (exact, fd) in [(r.eps[0], fa), (r.eps[1], fb)] {
-            assert!((exact - fd).abs() <= 1e-7 * (1.0 + fd.abs()), "exact {exact} vs fd {fd}");
+            assert!(
+                (exact - fd).abs() <= 1e-7 * (1.0 + fd.abs()),
+                "exact {exact} vs fd {fd}"
+            );
         }
     }
 
@@ -337,7 +341,12 @@ mod tests {
         let (a, b) = (1.7, -0.4);
         check(|x, y| x * 3.0 + y, |x, y| x * 3.0 + y, a, b);
         check(|x, y| x / 3.0 - y, |x, y| x / 3.0 - y, a, b);
-        check(|x, y| (x + 2.0) * (y - 1.0), |x, y| (x + 2.0) * (y - 1.0), a, b);
+        check(
+            |x, y| (x + 2.0) * (y - 1.0),
+            |x, y| (x + 2.0) * (y - 1.0),
+            a,
+            b,
+        );
         check(|x, y| 2.0 * x - 1.0 * y, |x, y| 2.0 * x - 1.0 * y, a, b);
         check(|x, y| 2.0 / x + (5.0 - y), |x, y| 2.0 / x + (5.0 - y), a, b);
         check(|x, y| 3.0 + x * y, |x, y| 3.0 + x * y, a, b);
@@ -346,10 +355,20 @@ mod tests {
     #[test]
     fn unary_functions_match_finite_differences() {
         for (a, b) in [(1.3, -0.7), (0.05, 2.0), (-0.3, 0.4)] {
-            check(|x, y| (x * x + y).sqrt(), |x, y| (x * x + y).sqrt(), a, b.abs());
+            check(
+                |x, y| (x * x + y).sqrt(),
+                |x, y| (x * x + y).sqrt(),
+                a,
+                b.abs(),
+            );
             check(|x, y| (x * y).tanh(), |x, y| (x * y).tanh(), a, b);
             check(|x, y| (x * y).abs(), |x, y| (x * y).abs(), a, b);
-            check(|x, y| (x + y * 3.0).recip(), |x, y| 1.0 / (x + y * 3.0), a, b);
+            check(
+                |x, y| (x + y * 3.0).recip(),
+                |x, y| 1.0 / (x + y * 3.0),
+                a,
+                b,
+            );
             check(|x, y| x.sq() * y, |x, y| x * x * y, a, b);
         }
     }

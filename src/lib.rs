@@ -17,5 +17,5 @@ pub mod model;
 pub mod solver;
 pub mod scenario;
 pub mod simulator;
-pub mod fmi2;
+pub use fmi2_layer as fmi2;
 pub mod fmu;

@@ -74,8 +74,14 @@ fn smooth_through_zero(f: impl Fn(f64) -> f64, df0: f64) {
     for h in [1e-3, 1e-2] {
         let right = (f(h) - f(0.0)) / h;
         let left = (f(0.0) - f(-h)) / h;
-        assert!((right / df0 - 1.0).abs() < 1e-3, "h {h}: right {right} vs {df0}");
-        assert!((left / df0 - 1.0).abs() < 1e-3, "h {h}: left {left} vs {df0}");
+        assert!(
+            (right / df0 - 1.0).abs() < 1e-3,
+            "h {h}: right {right} vs {df0}"
+        );
+        assert!(
+            (left / df0 - 1.0).abs() < 1e-3,
+            "h {h}: left {left} vs {df0}"
+        );
     }
 }
 
@@ -89,8 +95,14 @@ fn both_laws_are_smooth_through_zero() {
     for dp in [-5e5f64, -30.0, 7.0, 2e6] {
         let h = 1e-6 * dp.abs();
         for (f, d) in [
-            (&tube_f as &dyn Fn(f64) -> f64, tube(D, L, NU, RHO, Dual::<1>::var(dp, 0)).eps[0]),
-            (&turb_f, turb(0.62, Dual::<1>::cst(2e-5), Dual::var(dp, 0), RHO, 1e4).eps[0]),
+            (
+                &tube_f as &dyn Fn(f64) -> f64,
+                tube(D, L, NU, RHO, Dual::<1>::var(dp, 0)).eps[0],
+            ),
+            (
+                &turb_f,
+                turb(0.62, Dual::<1>::cst(2e-5), Dual::var(dp, 0), RHO, 1e4).eps[0],
+            ),
         ] {
             let fd = (f(dp + h) - f(dp - h)) / (2.0 * h);
             assert!((fd / d - 1.0).abs() < 1e-6, "dp {dp}: {fd} vs {d}");

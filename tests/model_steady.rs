@@ -1,16 +1,26 @@
 //! Steady states of S1 (MODEL.md sections 8-9) found by `steady_init` from rest.
+#![allow(non_snake_case)]
 use pilot_valve::model::steady::{scaled_residual, STEADY_TOL};
-use pilot_valve::model::{derivatives, idx, outputs, rest_state, steady_init, Inputs, Params, State};
+use pilot_valve::model::{
+    derivatives, idx, outputs, rest_state, steady_init, Inputs, Params, State,
+};
 
 fn solve(av: f64) -> (Params, Inputs, State) {
     let p = Params::default();
-    let u = Inputs { av, Qp: 5e-4, Pt: 0.0 };
+    let u = Inputs {
+        av,
+        Qp: 5e-4,
+        Pt: 0.0,
+    };
     let x = steady_init(&p, &u, &rest_state(&u)).expect("steady state");
     (p, u, x)
 }
 
 fn near(value: f64, expected: f64, rel: f64, what: &str) {
-    assert!((value / expected - 1.0).abs() < rel, "{what}: {value} vs {expected}");
+    assert!(
+        (value / expected - 1.0).abs() < rel,
+        "{what}: {value} vs {expected}"
+    );
 }
 
 #[test]
@@ -56,7 +66,12 @@ fn the_solution_is_independent_of_the_guess() {
     for g in [x * 1.05, State::from([2e7, 2e7, 2e7, 1e-3, 0.0, 5e-4, 0.0])] {
         let y = steady_init(&p, &u, &g).expect("steady from guess");
         for i in 0..7 {
-            assert!((y[i] - x[i]).abs() <= 1e-8 * x[i].abs() + 1e-15, "{i}: {} vs {}", y[i], x[i]);
+            assert!(
+                (y[i] - x[i]).abs() <= 1e-8 * x[i].abs() + 1e-15,
+                "{i}: {} vs {}",
+                y[i],
+                x[i]
+            );
         }
     }
 }
@@ -68,8 +83,13 @@ fn steady_states_along_the_characteristic() {
     for yo in [1e-3, 2e-3, 3e-3, 4e-3] {
         let p = Params::default().with_yo(yo).unwrap();
         for Qp in [1e-4, 5e-4, 1e-3] {
-            let u = Inputs { av: 0.0, Qp, Pt: 0.0 };
-            let x = steady_init(&p, &u, &rest_state(&u)).unwrap_or_else(|e| panic!("yo {yo} Qp {Qp}: {e}"));
+            let u = Inputs {
+                av: 0.0,
+                Qp,
+                Pt: 0.0,
+            };
+            let x = steady_init(&p, &u, &rest_state(&u))
+                .unwrap_or_else(|e| panic!("yo {yo} Qp {Qp}: {e}"));
             let o = outputs(&p, &x, &u);
             assert!(((o.Qrv - Qp) / Qp).abs() < 1e-6);
             if Qp == 5e-4 {
@@ -83,7 +103,11 @@ fn steady_states_along_the_characteristic() {
 #[test]
 fn failure_is_an_error_with_a_message() {
     let p = Params::default();
-    let u = Inputs { av: -1.0, Qp: 5e-4, Pt: 0.0 };
+    let u = Inputs {
+        av: -1.0,
+        Qp: 5e-4,
+        Pt: 0.0,
+    };
     let e = steady_init(&p, &u, &rest_state(&u)).unwrap_err();
     assert!(e.to_string().contains("av"), "{e}");
     let u = Inputs::default();

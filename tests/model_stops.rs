@@ -30,7 +30,11 @@ fn a_stop_never_pulls() {
 #[test]
 fn seated_penetration_is_below_one_micrometre() {
     let p = Params::default();
-    let u = Inputs { av: 2e-5, Qp: 5e-4, Pt: 0.0 };
+    let u = Inputs {
+        av: 2e-5,
+        Qp: 5e-4,
+        Pt: 0.0,
+    };
     let x = steady_init(&p, &u, &rest_state(&u)).unwrap();
     for q in [x[idx::X], x[idx::Y]] {
         assert!(q < 0.0 && q > -1e-6, "penetration {q}");

@@ -103,8 +103,42 @@ fn plots(table: &Table) -> Result<String, String> {
             "pressure [bar]",
             &pressures(zoom),
         ));
+        s.push_str(&svg_line_plot(
+            "S1: lifts during the closure transient",
+            "t [s]",
+            "lift [mm]",
+            &[
+                series(t, x, 1e3, "x (main)", zoom),
+                series(t, y, 1e3, "y (pilot)", zoom),
+            ],
+        ));
     }
     Ok(s)
+}
+
+/// S2: P over Qp (both branches of the ramp) for each yo.
+fn s2_plot(runs: &[(f64, Table)]) -> Result<String, String> {
+    let mut series = Vec::new();
+    for (yo, table) in runs {
+        let qp = table
+            .column("Qp")
+            .ok_or("the S2 CSV has no column \"Qp\"")?;
+        let p = table.column("P").ok_or("the S2 CSV has no column \"P\"")?;
+        let mut points: Vec<(f64, f64)> =
+            qp.iter().zip(p).map(|(q, p)| (q * 6e4, p * 1e-5)).collect();
+        let stride = points.len() / 2000 + 1;
+        points = points.into_iter().step_by(stride).collect();
+        series.push(Series {
+            label: format!("yo = {} mm", yo * 1e3),
+            points,
+        });
+    }
+    Ok(svg_line_plot(
+        "S2: pressure-flow characteristic",
+        "Qp [L/min]",
+        "P [bar]",
+        &series,
+    ))
 }
 
 /// The complete HTML page.
@@ -112,6 +146,7 @@ pub fn page(
     info: &[(String, String)],
     vars: &[Variable],
     scenario: &Scenario,
+    s2: &[(f64, Table)],
 ) -> Result<String, String> {
     let get = |k: &str| {
         info.iter()
@@ -213,6 +248,69 @@ Binary for <code>linux64</code> only.</p>
             );
         }
     }
+    if !s2.is_empty() {
+        h.push_str("<h2 id=\"s2\">10. Scenario S2: steady-state characteristic</h2>\n");
+        h.push_str(
+            "<p>DCV closed, <code>Qp</code> ramped 0 &rarr; 60 L/min over 2 s and back over 2 s, for several \
+             set-screw precompressions <code>yo</code> (scenario runner <code>scenarios s2 --set yo=...</code>). \
+             The rising and falling branches differ by the friction hysteresis.</p>\n",
+        );
+        h.push_str(&s2_plot(s2)?);
+    }
     h.push_str("</body></html>\n");
     Ok(h)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn var(name: &str, causality: &str, start: &str, unit: &str) -> Variable {
+        Variable {
+            name: name.into(),
+            causality: causality.into(),
+            start: start.into(),
+            unit: unit.into(),
+            description: format!("the {name}"),
+            ..Variable::default()
+        }
+    }
+
+    #[test]
+    fn page_has_tables_equations_and_plots() {
+        let vars = [
+            var("yo", "parameter", "2e-3", "m"),
+            var("av", "input", "0", "m2"),
+            var("P", "output", "", "Pa"),
+        ];
+        let csv =
+            "t,P,P1,P2,x,y\n0,0,0,0,0,0\n0.1,7e5,7e5,7e5,0,0\n0.12,1.2e7,1.1e7,1e7,1e-4,2e-5\n";
+        let s1 = Scenario::S1 {
+            table: Table::parse(csv).unwrap(),
+            figures: "peak 129 bar".into(),
+        };
+        let s2 = vec![(2e-3, Table::parse("t,P,Qp\n0,0,0\n1,1e7,5e-4\n").unwrap())];
+        let info = vec![("modelName".to_string(), "pilot_valve".to_string())];
+        let h = page(&info, &vars, &s1, &s2).unwrap();
+        assert!(h.contains("<td><code>yo</code></td>") && h.contains("2e-3"));
+        assert!(
+            h.contains("Parameters (1)") && h.contains("Inputs (1)") && h.contains("Outputs (1)")
+        );
+        assert!(
+            h.contains("(17)") && h.contains("(23)"),
+            "equations with the paper's numbers"
+        );
+        assert_eq!(h.matches("<svg").count(), 3, "S1 pressures, lifts, S2");
+        assert!(h.contains("peak 129 bar"));
+        let missing = page(&info, &vars, &Scenario::Missing("no runner".into()), &[]).unwrap();
+        assert!(missing.contains("No scenario plots") && !missing.contains("<svg"));
+        let bad = Scenario::S1 {
+            table: Table::parse("t,P\n0,1\n").unwrap(),
+            figures: String::new(),
+        };
+        assert!(
+            page(&info, &vars, &bad, &[]).is_err(),
+            "a CSV without P1 is an error"
+        );
+    }
 }

@@ -105,6 +105,45 @@ fn s1_scenario(root: &Path, target: &Path, fmu_dir: &Path) -> Res<doc::Scenario>
     })
 }
 
+/// S2 (`scenarios s2 --set yo=...`) for yo = 1..4 mm; empty when the runner is not there.
+fn s2_scenarios(target: &Path, fmu_dir: &Path) -> Res<Vec<(f64, plot::Table)>> {
+    let exe = target.join("release").join("scenarios");
+    if !exe.exists() {
+        return Ok(Vec::new());
+    }
+    let mut runs = Vec::new();
+    for yo in [1e-3, 2e-3, 3e-3, 4e-3] {
+        let csv = fmu_dir.join("s2-doc.csv");
+        let set = format!("yo={yo:e}");
+        step(&format!(
+            "{} s2 --set {set} --csv {}",
+            exe.display(),
+            csv.display()
+        ));
+        let out = Command::new(&exe)
+            .args(["s2", "--set", &set, "--csv"])
+            .arg(&csv)
+            .output()
+            .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
+        if !out.status.success() {
+            return Err(format!(
+                "`{} s2 --set {set}` failed ({}):\n{}",
+                exe.display(),
+                out.status,
+                String::from_utf8_lossy(&out.stderr)
+            ));
+        }
+        let text =
+            fs::read_to_string(&csv).map_err(|e| format!("cannot read {}: {e}", csv.display()))?;
+        runs.push((
+            yo,
+            plot::Table::parse(&text).map_err(|e| format!("{}: {e}", csv.display()))?,
+        ));
+        let _ = fs::remove_file(&csv);
+    }
+    Ok(runs)
+}
+
 fn write_zip(path: &Path, entries: &[(&str, &[u8], u32)]) -> Res<()> {
     use zip::write::SimpleFileOptions;
     let file =
@@ -166,7 +205,8 @@ fn run() -> Res<PathBuf> {
     fs::create_dir_all(&fmu_dir)
         .map_err(|e| format!("cannot create {}: {e}", fmu_dir.display()))?;
     let scenario = s1_scenario(&root, &target, &fmu_dir)?;
-    let html = doc::page(&info, &vars, &scenario)?;
+    let s2 = s2_scenarios(&target, &fmu_dir)?;
+    let html = doc::page(&info, &vars, &scenario, &s2)?;
     step(&format!("documentation/index.html: {} bytes", html.len()));
 
     let fmu = fmu_dir.join("pilot_valve.fmu");

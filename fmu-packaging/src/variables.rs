@@ -68,6 +68,9 @@ pub fn parse(xml: &str) -> Result<Vec<Variable>, String> {
     reader.config_mut().trim_text(true);
     let mut out = Vec::new();
     let mut current: Option<Variable> = None;
+    // SimpleType name -> (unit, displayUnit), for variables that only give a declaredType
+    let mut types: Vec<(String, String, String)> = Vec::new();
+    let mut simple_type: Option<String> = None;
     loop {
         let event = reader
             .read_event()
@@ -96,17 +99,36 @@ pub fn parse(xml: &str) -> Result<Vec<Variable>, String> {
                             current = Some(v);
                         }
                     }
+                    b"SimpleType" => simple_type = attribute(e, "name")?,
+                    b"Real" if current.is_none() && simple_type.is_some() => {
+                        types.push((
+                            simple_type.clone().unwrap_or_default(),
+                            attribute(e, "unit")?.unwrap_or_default(),
+                            attribute(e, "displayUnit")?.unwrap_or_default(),
+                        ));
+                    }
                     b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration" => {
                         if let Some(v) = current.as_mut() {
                             v.type_name = String::from_utf8_lossy(tag.as_ref()).into_owned();
                             v.start = attribute(e, "start")?.unwrap_or_default();
                             v.unit = attribute(e, "unit")?.unwrap_or_default();
                             v.display_unit = attribute(e, "displayUnit")?.unwrap_or_default();
+                            if let Some(declared) = attribute(e, "declaredType")? {
+                                if let Some((_, u, d)) = types.iter().find(|t| t.0 == declared) {
+                                    if v.unit.is_empty() {
+                                        v.unit = u.clone();
+                                    }
+                                    if v.display_unit.is_empty() {
+                                        v.display_unit = d.clone();
+                                    }
+                                }
+                            }
                         }
                     }
                     _ => {}
                 }
             }
+            Event::End(ref e) if e.name().as_ref() == b"SimpleType" => simple_type = None,
             Event::End(ref e) if e.name().as_ref() == b"ScalarVariable" => {
                 if let Some(v) = current.take() {
                     out.push(v);
@@ -128,12 +150,14 @@ mod tests {
 
     #[test]
     fn reads_name_start_unit_description() {
-        let xml = r#"<fmiModelDescription><ModelVariables>
+        let xml = r#"<fmiModelDescription><TypeDefinitions>
+          <SimpleType name="Pressure"><Real quantity="Pressure" unit="Pa" displayUnit="bar"/></SimpleType>
+          </TypeDefinitions><ModelVariables>
           <ScalarVariable name="yo" valueReference="7" causality="parameter" variability="tunable"
              description="pilot spring precompression &lt;set pressure&gt;">
             <Real start="0.002" unit="m" displayUnit="mm"/>
           </ScalarVariable>
-          <ScalarVariable name="P" valueReference="0" causality="output"><Real unit="Pa"/></ScalarVariable>
+          <ScalarVariable name="P" valueReference="0" causality="output"><Real declaredType="Pressure"/></ScalarVariable>
         </ModelVariables></fmiModelDescription>"#;
         let v = parse(xml).unwrap();
         assert_eq!(v.len(), 2);
@@ -149,6 +173,10 @@ mod tests {
         assert_eq!(v[1].causality, "output");
         assert_eq!(v[1].variability, "continuous");
         assert_eq!(v[1].type_name, "Real");
+        assert_eq!(
+            (v[1].unit.as_str(), v[1].display_unit.as_str()),
+            ("Pa", "bar")
+        );
     }
 
     #[test]

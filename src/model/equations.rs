@@ -51,7 +51,11 @@ fn flows<S: Scalar>(p: &Params, x: &[S; N_STATES], u: &[S; N_INPUTS]) -> Flows<S
 /// `dx/dt` for the state `x = [P, P1, P2, x, vx, y, vy]` and inputs `u = [av, Qp, Pt]`.
 /// The one place where (1), (15), (17), (7) and (19) are written.
 #[inline(always)]
-pub fn derivatives_generic<S: Scalar>(p: &Params, x: &[S; N_STATES], u: &[S; N_INPUTS]) -> [S; N_STATES] {
+pub fn derivatives_generic<S: Scalar>(
+    p: &Params,
+    x: &[S; N_STATES],
+    u: &[S; N_INPUTS],
+) -> [S; N_STATES] {
     let d = &p.d;
     let [P, P1, P2, xp, vx, y, vy] = *x;
     let [_av, Qp, Pt] = *u;
@@ -64,7 +68,9 @@ pub fn derivatives_generic<S: Scalar>(p: &Params, x: &[S; N_STATES], u: &[S; N_I
     let dP2 = (f.Q2 - f.Qtp - vy * d.aP0) * p.B / (y * d.aP0 + p.V2);
     // (7) main piston
     let Frx = stop(xp, vx, 0.0, p.xmax, p.kc, d.cx);
-    let Fmain = (P - P1) * d.As - (xp + p.xoo) * p.kx - Fx(p, vx) - Ff(p, vx, P1) - Fjx(p, f.as_, P - Pt) + Frx;
+    let Fmain =
+        (P - P1) * d.As - (xp + p.xoo) * p.kx - Fx(p, vx) - Ff(p, vx, P1) - Fjx(p, f.as_, P - Pt)
+            + Frx;
     // (19) pilot poppet, spring chamber drained to tank
     let aP = area_poppet(p, y);
     let Fry = stop(y, vy, 0.0, p.ymax, p.kc, d.cyc);
@@ -74,7 +80,11 @@ pub fn derivatives_generic<S: Scalar>(p: &Params, x: &[S; N_STATES], u: &[S; N_I
 
 /// The outputs `[Q1, Q2, Qv, Qts, Qtp, Ql, Qrv]` (the field order of [`Outputs`]) [m3/s].
 #[inline(always)]
-pub fn outputs_generic<S: Scalar>(p: &Params, x: &[S; N_STATES], u: &[S; N_INPUTS]) -> [S; N_OUTPUTS] {
+pub fn outputs_generic<S: Scalar>(
+    p: &Params,
+    x: &[S; N_STATES],
+    u: &[S; N_INPUTS],
+) -> [S; N_OUTPUTS] {
     let f = flows(p, x, u);
     [f.Q1, f.Q2, f.Qv, f.Qts, f.Qtp, f.Ql, f.Qts + f.Qtp + f.Ql]
 }
@@ -105,7 +115,15 @@ pub fn derivatives(p: &Params, x: &State, u: &Inputs) -> State {
 pub fn outputs(p: &Params, x: &State, u: &Inputs) -> Outputs {
     let (xa, ua) = arrays(x, u);
     let [Q1, Q2, Qv, Qts, Qtp, Ql, Qrv] = outputs_generic(p, &xa, &ua);
-    Outputs { Q1, Q2, Qv, Qts, Qtp, Ql, Qrv }
+    Outputs {
+        Q1,
+        Q2,
+        Qv,
+        Qts,
+        Qtp,
+        Ql,
+        Qrv,
+    }
 }
 
 /// `f = dx/dt` and its exact Jacobians.
@@ -135,18 +153,34 @@ pub fn output_jacobian(
     p: &Params,
     x: &State,
     u: &Inputs,
-) -> (Outputs, SMatrix<f64, N_OUTPUTS, N_STATES>, SMatrix<f64, N_OUTPUTS, N_INPUTS>) {
+) -> (
+    Outputs,
+    SMatrix<f64, N_OUTPUTS, N_STATES>,
+    SMatrix<f64, N_OUTPUTS, N_INPUTS>,
+) {
     let (xd, ud) = seeded(x, u);
     let r = outputs_generic(p, &xd, &ud);
     let (v, dx, du) = split(&r);
-    let o = Outputs { Q1: v[0], Q2: v[1], Qv: v[2], Qts: v[3], Qtp: v[4], Ql: v[5], Qrv: v[6] };
+    let o = Outputs {
+        Q1: v[0],
+        Q2: v[1],
+        Qv: v[2],
+        Qts: v[3],
+        Qtp: v[4],
+        Ql: v[5],
+        Qrv: v[6],
+    };
     (o, dx, du)
 }
 
 #[inline(always)]
 fn split(
     r: &[Dual<NS>; 7],
-) -> (nalgebra::SVector<f64, 7>, SMatrix<f64, 7, N_STATES>, SMatrix<f64, 7, N_INPUTS>) {
+) -> (
+    nalgebra::SVector<f64, 7>,
+    SMatrix<f64, 7, N_STATES>,
+    SMatrix<f64, 7, N_INPUTS>,
+) {
     let v = nalgebra::SVector::<f64, 7>::from_fn(|i, _| r[i].re);
     let dx = SMatrix::<f64, 7, N_STATES>::from_fn(|i, j| r[i].eps[j]);
     let du = SMatrix::<f64, 7, N_INPUTS>::from_fn(|i, j| r[i].eps[N_STATES + j]);

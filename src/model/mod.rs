@@ -15,8 +15,11 @@ pub mod state;
 pub mod steady;
 
 pub use equations::{
-    derivatives, derivatives_generic, jacobian, output_jacobian, outputs, outputs_generic, Jacobians, N_OUTPUTS,
+    derivatives, derivatives_generic, jacobian, output_jacobian, outputs, outputs_generic,
+    Jacobians, N_OUTPUTS,
 };
 pub use params::{ParamError, ParamSpec, ParamValues, Params, PARAM_SPECS};
-pub use state::{idx, rest_state, InputError, Inputs, Outputs, State, N_INPUTS, N_STATES, STATE_NAMES};
+pub use state::{
+    idx, rest_state, InputError, Inputs, Outputs, State, N_INPUTS, N_STATES, STATE_NAMES,
+};
 pub use steady::{steady_init, SteadyError};

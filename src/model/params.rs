@@ -2,7 +2,7 @@
 #![allow(non_snake_case)]
 
 use serde::{Deserialize, Serialize};
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use std::fmt;
 
 /// The description of one parameter, for the FMU's model description and messages.
@@ -88,7 +88,7 @@ params_table! {
     xoo = 10e-3, "m", false, "main spring precompression, (7)";
     xmax = 5e-3, "m", false, "main piston stroke, (7), as(x)";
     dm = 16e-3, "m", false, "main seat diameter, as(x) (22 form)";
-    alpha = 0.7853981633974483, "rad", false, "main seat half angle (45 deg), as(x), Fjx";
+    alpha = FRAC_PI_4, "rad", false, "main seat half angle (45 deg), as(x), Fjx";
     Cds = 0.62, "1", false, "main stage discharge coefficient, (4)";
     Cc1 = 0.64, "1", false, "main stage jet contraction coefficient, Fjx";
     a1 = 6.3e-7, "m2", false, "flow area across the piston circumference, (8)-(9)";
@@ -133,7 +133,11 @@ pub struct ParamError {
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid parameter {} = {}: {}", self.name, self.value, self.reason)
+        write!(
+            f,
+            "invalid parameter {} = {}: {}",
+            self.name, self.value, self.reason
+        )
     }
 }
 
@@ -208,7 +212,12 @@ impl TubeConst {
     pub fn new(d: f64, L: f64, nu: f64, rho: f64) -> Self {
         let A = PI * d * d / 4.0;
         let K = 64.0 * L * nu / (d * d);
-        Self { c: 4.0 * A / rho, K, K2: K * K, e: 18.24 / rho }
+        Self {
+            c: 4.0 * A / rho,
+            K,
+            K2: K * K,
+            e: 18.24 / rho,
+        }
     }
 }
 
@@ -313,7 +322,12 @@ impl Params {
                 return Err(err(spec, v, reason));
             }
         }
-        let spec = |name: &str| PARAM_SPECS.iter().find(|s| s.name == name).expect("known name");
+        let spec = |name: &str| {
+            PARAM_SPECS
+                .iter()
+                .find(|s| s.name == name)
+                .expect("known name")
+        };
         let p = &values;
         let xlim = p.dm / (2.0 * p.alpha).sin();
         if p.xmax >= xlim {
@@ -335,9 +349,16 @@ impl Params {
         }
         let vmin = PI * p.Ds * p.Ds / 4.0 * p.xmax;
         if p.V1 <= vmin {
-            return Err(err(spec("V1"), p.V1, &format!("must be > As xmax = {vmin:e} [m3]")));
+            return Err(err(
+                spec("V1"),
+                p.V1,
+                &format!("must be > As xmax = {vmin:e} [m3]"),
+            ));
         }
-        Ok(Params { values, d: Derived::new(&values) })
+        Ok(Params {
+            values,
+            d: Derived::new(&values),
+        })
     }
 
     /// The raw values.

@@ -71,7 +71,11 @@ pub fn rest_state(u: &Inputs) -> State {
 impl Default for Inputs {
     /// `av = 0` (DCV closed), `Qp = 5e-4` m^3/s, `Pt = 0` Pa: the FMU's start values.
     fn default() -> Self {
-        Self { av: 0.0, Qp: 5e-4, Pt: 0.0 }
+        Self {
+            av: 0.0,
+            Qp: 5e-4,
+            Pt: 0.0,
+        }
     }
 }
 
@@ -85,18 +89,30 @@ impl Inputs {
     /// From `[av, Qp, Pt]`.
     #[must_use]
     pub fn from_array(a: [f64; N_INPUTS]) -> Self {
-        Self { av: a[0], Qp: a[1], Pt: a[2] }
+        Self {
+            av: a[0],
+            Qp: a[1],
+            Pt: a[2],
+        }
     }
 
     /// All inputs finite, `av >= 0`.
     pub fn validate(&self) -> Result<(), InputError> {
         for (name, value) in [("av", self.av), ("Qp", self.Qp), ("Pt", self.Pt)] {
             if !value.is_finite() {
-                return Err(InputError { name, value, reason: "must be finite" });
+                return Err(InputError {
+                    name,
+                    value,
+                    reason: "must be finite",
+                });
             }
         }
         if self.av < 0.0 {
-            return Err(InputError { name: "av", value: self.av, reason: "must be >= 0 [m2]" });
+            return Err(InputError {
+                name: "av",
+                value: self.av,
+                reason: "must be >= 0 [m2]",
+            });
         }
         Ok(())
     }
@@ -104,7 +120,11 @@ impl Inputs {
 
 impl std::fmt::Display for InputError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "invalid input {} = {}: {}", self.name, self.value, self.reason)
+        write!(
+            f,
+            "invalid input {} = {}: {}",
+            self.name, self.value, self.reason
+        )
     }
 }
 

@@ -40,6 +40,12 @@ impl fmt::Display for SteadyError {
 
 impl std::error::Error for SteadyError {}
 
+/// Local error tolerance of the pseudo-transient steps (in state scales).
+const PTC_TOL: f64 = 0.05;
+/// Pseudo-transient steps between Newton attempts, and most rounds.
+const PTC_STEPS: usize = 25;
+const PTC_ROUNDS: usize = 200;
+
 type Mat = SMatrix<f64, N_STATES, N_STATES>;
 
 /// Row weights `W` and state scales `S` of the scaled problem.
@@ -90,8 +96,16 @@ fn solve(sc: &Scaling, a: &Mat, b: &State) -> Option<State> {
     dx.iter().all(|v| v.is_finite()).then_some(dx)
 }
 
-/// Newton with backtracking from `x`; `Ok` when converged, `Err(x_last)` when stalled.
-fn newton(p: &Params, u: &Inputs, sc: &Scaling, x: &mut State, iters: &mut usize, max: usize) -> bool {
+/// Newton with backtracking from `x` (updated); `true` when converged, `false`
+/// when the line search or the linear solve fails or after `max` iterations.
+fn newton(
+    p: &Params,
+    u: &Inputs,
+    sc: &Scaling,
+    x: &mut State,
+    iters: &mut usize,
+    max: usize,
+) -> bool {
     let mut f = derivatives(p, x, u);
     let mut r = norm(sc, &f);
     for _ in 0..max {
@@ -100,7 +114,9 @@ fn newton(p: &Params, u: &Inputs, sc: &Scaling, x: &mut State, iters: &mut usize
         }
         *iters += 1;
         let j = jacobian(p, x, u);
-        let Some(dx) = solve(sc, &j.dfdx, &(-f)) else { return false };
+        let Some(dx) = solve(sc, &j.dfdx, &(-f)) else {
+            return false;
+        };
         let mut lam = 1.0;
         loop {
             let xn = *x + dx * lam;
@@ -121,36 +137,43 @@ fn newton(p: &Params, u: &Inputs, sc: &Scaling, x: &mut State, iters: &mut usize
     r <= STEADY_TOL
 }
 
-/// Pseudo-transient continuation: `(I/dtau - J) dx = f`, `dtau` grown by the
-/// residual ratio (switched evolution relaxation), until the residual is below
-/// `until` or `max` iterations.
-fn ptc(p: &Params, u: &Inputs, sc: &Scaling, x: &mut State, iters: &mut usize, max: usize, until: f64) {
-    let mut dtau = 1e-5;
+/// Pseudo-transient continuation: linearly implicit Euler steps in pseudo time,
+/// `(I/dtau - J) dx = f`, with `dtau` controlled by a local error estimate
+/// `dtau/2 |S^-1 (f(x + dx) - f(x))|` (scaled by the state scales), so that the
+/// steps follow the physical transient across the kinks of the stops and grow
+/// without bound as the state settles. `max` steps (accepted or not) from `x`
+/// with the pseudo time step `dtau`, both updated.
+fn ptc(
+    p: &Params,
+    u: &Inputs,
+    sc: &Scaling,
+    x: &mut State,
+    dtau: &mut f64,
+    iters: &mut usize,
+    max: usize,
+) {
     let mut f = derivatives(p, x, u);
-    let mut r = norm(sc, &f);
     for _ in 0..max {
-        if r <= until {
-            return;
-        }
         *iters += 1;
         let j = jacobian(p, x, u);
-        let a = Mat::identity() / dtau - j.dfdx;
-        let step = solve(sc, &a, &f);
-        let next = step.map(|dx| *x + dx).filter(|xn| xn.iter().all(|v| v.is_finite()));
+        let a = Mat::identity() / *dtau - j.dfdx;
+        let next = solve(sc, &a, &f).map(|dx| *x + dx);
         let Some(xn) = next else {
-            dtau *= 0.1;
+            *dtau *= 0.1;
             continue;
         };
         let fnew = derivatives(p, &xn, u);
-        let rn = norm(sc, &fnew);
-        if !rn.is_finite() {
-            dtau *= 0.1;
+        let err = 0.5 * *dtau * (fnew - f).component_div(&sc.s).amax();
+        if !err.is_finite() {
+            *dtau *= 0.1;
             continue;
         }
-        dtau *= (r / rn).clamp(0.5, 2.0);
-        *x = xn;
-        f = fnew;
-        r = rn;
+        let fac = (0.9 * (PTC_TOL / err.max(1e-300)).sqrt()).clamp(0.2, 5.0);
+        *dtau *= fac;
+        if err <= 4.0 * PTC_TOL {
+            *x = xn;
+            f = fnew;
+        }
     }
 }
 
@@ -167,7 +190,11 @@ pub fn steady_init(p: &Params, u: &Inputs, guess: &State) -> Result<State, Stead
         return Err(fail(guess, 0, &e.to_string()));
     }
     if !guess.iter().all(|v| v.is_finite()) {
-        return Err(SteadyError { residual: f64::NAN, iterations: 0, reason: "guess not finite".into() });
+        return Err(SteadyError {
+            residual: f64::NAN,
+            iterations: 0,
+            reason: "guess not finite".into(),
+        });
     }
     let sc = Scaling::new(p, u);
     let mut iters = 0;
@@ -175,14 +202,19 @@ pub fn steady_init(p: &Params, u: &Inputs, guess: &State) -> Result<State, Stead
     if newton(p, u, &sc, &mut x, &mut iters, 50) {
         return Ok(x);
     }
-    // Pseudo-transient continuation from the guess, in rounds, each finished by Newton.
+    // Pseudo-transient continuation from the guess, in rounds, each tried by Newton.
     let mut x = *guess;
-    for until in [1e-3, 1e-6, STEADY_TOL] {
-        ptc(p, u, &sc, &mut x, &mut iters, 5000, until);
+    let mut dtau = 1e-6;
+    for _ in 0..PTC_ROUNDS {
+        ptc(p, u, &sc, &mut x, &mut dtau, &mut iters, PTC_STEPS);
         let mut xn = x;
-        if newton(p, u, &sc, &mut xn, &mut iters, 50) {
+        if newton(p, u, &sc, &mut xn, &mut iters, 30) {
             return Ok(xn);
         }
     }
-    Err(fail(&x, iters, "Newton and pseudo-transient continuation did not converge"))
+    Err(fail(
+        &x,
+        iters,
+        "Newton and pseudo-transient continuation did not converge",
+    ))
 }

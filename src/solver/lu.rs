@@ -4,30 +4,46 @@
 //! bounds (fully unrolled for small `N`), the reciprocal pivots are stored for the
 //! solves, and a zero or non-finite pivot is reported as singular.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SMatrix;
+#[cfg(test)]
+use nalgebra::SVector;
 
-/// `P A = L U` of an `N x N` matrix: unit lower `L` below the diagonal, `U` on and
-/// above it, row interchanges in `perm`.
+/// `P A = L U` of an `N x N` matrix, stored column-major as plain arrays so that
+/// the compile-time-bounded loops carry no bounds checks.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Lu<const N: usize> {
-    lu: SMatrix<f64, N, N>,
-    /// At elimination step `k`, row `k` was swapped with row `perm[k] >= k`.
-    perm: [usize; N],
+    /// `lu[j][i]`: `L_ij` (unit diagonal not stored) for `i > j`, `U_ij` for `i <= j`.
+    lu: [[f64; N]; N],
     /// `1 / U_kk`.
     inv_diag: [f64; N],
+    /// Row `i` of `P b` is row `perm[i]` of `b`.
+    perm: [usize; N],
 }
 
 impl<const N: usize> Lu<N> {
-    /// Factor `a`; `None` when a pivot is zero or not finite (singular matrix).
+    /// Factor `m`; `None` when a pivot is zero or not finite (singular matrix).
+    #[cfg(test)]
+    pub(crate) fn factor(m: SMatrix<f64, N, N>) -> Option<Self> {
+        Self::factor_shifted(&(-m), 0.0)
+    }
+
+    /// Factor `W = shift I - jac`; `None` when a pivot is zero or not finite.
     #[inline]
-    pub(crate) fn factor(mut a: SMatrix<f64, N, N>) -> Option<Self> {
-        let mut perm = [0usize; N];
+    pub(crate) fn factor_shifted(jac: &SMatrix<f64, N, N>, shift: f64) -> Option<Self> {
+        let mut a: [[f64; N]; N] = jac.data.0;
+        for (j, col) in a.iter_mut().enumerate() {
+            for v in col.iter_mut() {
+                *v = -*v;
+            }
+            col[j] += shift;
+        }
+        let mut perm: [usize; N] = std::array::from_fn(|i| i);
         let mut inv_diag = [0.0f64; N];
         for k in 0..N {
             let mut p = k;
-            let mut pmax = a[(k, k)].abs();
+            let mut pmax = a[k][k].abs();
             for i in k + 1..N {
-                let v = a[(i, k)].abs();
+                let v = a[k][i].abs();
                 if v > pmax {
                     pmax = v;
                     p = i;
@@ -37,57 +53,57 @@ impl<const N: usize> Lu<N> {
             if !(pmax > 0.0 && pmax.is_finite()) {
                 return None;
             }
-            perm[k] = p;
             if p != k {
-                for j in 0..N {
-                    a.swap((k, j), (p, j));
+                perm.swap(k, p);
+                for col in a.iter_mut() {
+                    col.swap(k, p);
                 }
             }
-            let inv = 1.0 / a[(k, k)];
+            let inv = 1.0 / a[k][k];
             inv_diag[k] = inv;
+            // multipliers, zero at and above the diagonal: the column updates are
+            // then fixed-length loops (unrolled, vectorised) that leave rows <= k alone
+            let mut lk = [0.0f64; N];
             for i in k + 1..N {
-                a[(i, k)] *= inv;
+                lk[i] = a[k][i] * inv;
+                a[k][i] = lk[i];
             }
-            for j in k + 1..N {
-                let akj = a[(k, j)];
-                for i in k + 1..N {
-                    a[(i, j)] -= a[(i, k)] * akj;
+            for col in a.iter_mut().skip(k + 1) {
+                let akj = col[k];
+                for i in 0..N {
+                    col[i] -= lk[i] * akj;
                 }
             }
         }
-        Some(Self { lu: a, perm, inv_diag })
+        Some(Self { lu: a, inv_diag, perm })
     }
 
-    /// Solve `A x = b`, overwriting `b` with `x`.
-    #[inline]
-    pub(crate) fn solve_in_place(&self, b: &mut SVector<f64, N>) {
-        for k in 0..N {
-            let p = self.perm[k];
-            if p != k {
-                b.swap_rows(k, p);
-            }
-        }
+    /// `A^-1 b` on plain arrays.
+    #[inline(always)]
+    pub(crate) fn solve_array(&self, rhs: &[f64; N]) -> [f64; N] {
+        let mut x: [f64; N] = std::array::from_fn(|i| rhs[self.perm[i]]);
         for j in 0..N {
-            let bj = b[j];
+            let xj = x[j];
+            let col = &self.lu[j];
             for i in j + 1..N {
-                b[i] -= self.lu[(i, j)] * bj;
+                x[i] -= col[i] * xj;
             }
         }
         for j in (0..N).rev() {
-            let bj = b[j] * self.inv_diag[j];
-            b[j] = bj;
+            let xj = x[j] * self.inv_diag[j];
+            x[j] = xj;
+            let col = &self.lu[j];
             for i in 0..j {
-                b[i] -= self.lu[(i, j)] * bj;
+                x[i] -= col[i] * xj;
             }
         }
+        x
     }
 
     /// `A^-1 b`.
-    #[inline]
-    #[must_use]
-    pub(crate) fn solve(&self, mut b: SVector<f64, N>) -> SVector<f64, N> {
-        self.solve_in_place(&mut b);
-        b
+    #[cfg(test)]
+    pub(crate) fn solve(&self, b: SVector<f64, N>) -> SVector<f64, N> {
+        SVector::from(self.solve_array(&b.data.0[0]))
     }
 }
 

@@ -53,10 +53,10 @@ struct Linearisation<const N: usize> {
 
 /// A computed (not yet accepted) step.
 struct Trial<const N: usize> {
-    y_new: SVector<f64, N>,
+    y_new: [f64; N],
     /// Weighted RMS norm of the error estimate (NaN/inf if the step is not finite).
     err: f64,
-    k: [SVector<f64, N>; 5],
+    k: [[f64; N]; 5],
 }
 
 /// Why a step attempt was thrown away (for the error reported at `h_min`).
@@ -67,14 +67,39 @@ enum Failure {
     Singular,
 }
 
+/// All finite: `x - x` is 0 for finite `x` and NaN otherwise (branch-free).
 #[inline]
-fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {
-    v.iter().all(|x| x.is_finite())
+fn all_finite(v: &[f64]) -> bool {
+    v.iter().fold(0.0, |acc, x| acc + (x - x)) == 0.0
 }
 
-#[inline]
-fn all_finite_m<const N: usize>(m: &SMatrix<f64, N, N>) -> bool {
-    m.iter().all(|x| x.is_finite())
+/// `base + sum_m c[m] ks[m]` (unrolled for fixed `N`, `M`).
+#[inline(always)]
+fn comb<const N: usize, const M: usize>(
+    base: &[f64; N],
+    c: [f64; M],
+    ks: [&[f64; N]; M],
+) -> [f64; N] {
+    let mut r = *base;
+    for m in 0..M {
+        let (cm, k) = (c[m], ks[m]);
+        for i in 0..N {
+            r[i] += cm * k[i];
+        }
+    }
+    r
+}
+
+/// `sum_m c[m] ks[m]`.
+#[inline(always)]
+fn lin<const N: usize, const M: usize>(c: [f64; M], ks: [&[f64; N]; M]) -> [f64; N] {
+    comb(&[0.0; N], c, ks)
+}
+
+/// `f(t, y)` on arrays.
+#[inline(always)]
+fn eval<const N: usize, S: OdeSystem<N>>(sys: &S, t: f64, y: [f64; N]) -> [f64; N] {
+    sys.rhs(t, &SVector::from(y)).data.0[0]
 }
 
 impl<const N: usize> Rodas4<N> {
@@ -202,7 +227,10 @@ impl<const N: usize> Rodas4<N> {
                     let (f0, jac, ft) = sys.rhs_and_jacobian(self.t, &self.y);
                     self.stats.rhs_evals += 1;
                     self.stats.jac_evals += 1;
-                    if !(all_finite(&f0) && all_finite_m(&jac) && all_finite(&ft)) {
+                    if !(all_finite(f0.as_slice())
+                        && all_finite(jac.as_slice())
+                        && all_finite(ft.as_slice()))
+                    {
                         return Err(self.fail(SolverError::NonFinite { t: self.t }));
                     }
                     Linearisation { f0, jac, ft }
@@ -325,12 +353,14 @@ impl<const N: usize> Rodas4<N> {
     /// Accept `trial` as the step from `self.t` to `t_new`.
     #[inline]
     fn commit(&mut self, t_new: f64, h: f64, trial: &Trial<N>) {
-        let k = &trial.k;
-        let q3 = k[0] * DD21 + k[1] * DD22 + k[2] * DD23 + k[3] * DD24 + k[4] * DD25;
-        let q4 = k[0] * DD31 + k[1] * DD32 + k[2] * DD33 + k[3] * DD34 + k[4] * DD35;
-        self.dense = Some(Dense { t0: self.t, t1: t_new, h, y0: self.y, y1: trial.y_new, q3, q4 });
+        let [k1, k2, k3, k4, k5] = &trial.k;
+        let ks = [k1, k2, k3, k4, k5];
+        let q3 = SVector::from(lin([DD21, DD22, DD23, DD24, DD25], ks));
+        let q4 = SVector::from(lin([DD31, DD32, DD33, DD34, DD35], ks));
+        let y1 = SVector::from(trial.y_new);
+        self.dense = Some(Dense { t0: self.t, t1: t_new, h, y0: self.y, y1, q3, q4 });
         self.t = t_new;
-        self.y = trial.y_new;
+        self.y = y1;
         self.stats.steps += 1;
     }
 
@@ -343,50 +373,51 @@ impl<const N: usize> Rodas4<N> {
         h: f64,
     ) -> Option<Trial<N>> {
         let t = self.t;
-        let y = &self.y;
+        let y: &[f64; N] = &self.y.data.0[0];
+        let f0: &[f64; N] = &l.f0.data.0[0];
+        let ft: &[f64; N] = &l.ft.data.0[0];
         let inv_h = 1.0 / h;
-        let mut w = -l.jac;
-        let diag = inv_h / GAMMA;
-        for i in 0..N {
-            w[(i, i)] += diag;
-        }
         self.stats.lu_decomps += 1;
-        let lu = Lu::factor(w)?;
-        let hft = l.ft * h;
+        let lu = Lu::factor_shifted(&l.jac, inv_h / GAMMA)?;
 
-        let k1 = lu.solve(l.f0 + hft * D1);
+        let k1 = lu.solve_array(&comb(f0, [h * D1], [ft]));
 
-        let f2 = sys.rhs(t + C2 * h, &(y + k1 * A21));
-        let k2 = lu.solve(f2 + hft * D2 + k1 * (C21 * inv_h));
+        let f2 = eval(sys, t + C2 * h, comb(y, [A21], [&k1]));
+        let k2 = lu.solve_array(&comb(&f2, [h * D2, C21 * inv_h], [ft, &k1]));
 
-        let f3 = sys.rhs(t + C3 * h, &(y + k1 * A31 + k2 * A32));
-        let k3 = lu.solve(f3 + hft * D3 + (k1 * C31 + k2 * C32) * inv_h);
+        let f3 = eval(sys, t + C3 * h, comb(y, [A31, A32], [&k1, &k2]));
+        let k3 = lu.solve_array(&comb(&f3, [h * D3, C31 * inv_h, C32 * inv_h], [ft, &k1, &k2]));
 
-        let f4 = sys.rhs(t + C4 * h, &(y + k1 * A41 + k2 * A42 + k3 * A43));
-        let k4 = lu.solve(f4 + hft * D4 + (k1 * C41 + k2 * C42 + k3 * C43) * inv_h);
+        let f4 = eval(sys, t + C4 * h, comb(y, [A41, A42, A43], [&k1, &k2, &k3]));
+        let c4 = [h * D4, C41 * inv_h, C42 * inv_h, C43 * inv_h];
+        let k4 = lu.solve_array(&comb(&f4, c4, [ft, &k1, &k2, &k3]));
 
         let t1 = t + h;
-        let y5 = y + k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54;
-        let f5 = sys.rhs(t1, &y5);
-        let k5 = lu.solve(f5 + (k1 * C51 + k2 * C52 + k3 * C53 + k4 * C54) * inv_h);
+        let y5 = comb(y, [A51, A52, A53, A54], [&k1, &k2, &k3, &k4]);
+        let f5 = eval(sys, t1, y5);
+        let c5 = [C51 * inv_h, C52 * inv_h, C53 * inv_h, C54 * inv_h];
+        let k5 = lu.solve_array(&comb(&f5, c5, [&k1, &k2, &k3, &k4]));
 
-        let y6 = y5 + k5;
-        let f6 = sys.rhs(t1, &y6);
-        let k6 = lu.solve(f6 + (k1 * C61 + k2 * C62 + k3 * C63 + k4 * C64 + k5 * C65) * inv_h);
+        let y6 = comb(&y5, [1.0], [&k5]);
+        let f6 = eval(sys, t1, y6);
+        let c6 = [C61 * inv_h, C62 * inv_h, C63 * inv_h, C64 * inv_h, C65 * inv_h];
+        let k6 = lu.solve_array(&comb(&f6, c6, [&k1, &k2, &k3, &k4, &k5]));
         self.stats.rhs_evals += 5;
 
-        let y_new = y6 + k6;
+        let y_new = comb(&y6, [1.0], [&k6]);
         let err = self.error_norm(&k6, &y_new);
         Some(Trial { y_new, err, k: [k1, k2, k3, k4, k5] })
     }
 
     /// RMS over `i` of `e_i / (atol_i + rtol max(|y_i|, |y_new_i|))`.
     #[inline]
-    fn error_norm(&self, e: &SVector<f64, N>, y_new: &SVector<f64, N>) -> f64 {
+    fn error_norm(&self, e: &[f64; N], y_new: &[f64; N]) -> f64 {
         let rtol = self.opts.rtol;
+        let y: &[f64; N] = &self.y.data.0[0];
+        let atol: &[f64; N] = &self.opts.atol.data.0[0];
         let mut sum = 0.0;
         for i in 0..N {
-            let sc = self.opts.atol[i] + rtol * self.y[i].abs().max(y_new[i].abs());
+            let sc = atol[i] + rtol * y[i].abs().max(y_new[i].abs());
             let r = e[i] / sc;
             sum += r * r;
         }

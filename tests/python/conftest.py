@@ -12,6 +12,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import util  # noqa: E402
 
+util.fix_fmpy_input_derivatives()  # fmpy 0.3.32 bug, see util.py
+
 
 @pytest.fixture(scope="session")
 def fmu_path() -> str:
@@ -50,7 +52,7 @@ def rust_s1(tmp_path_factory):
     return util.run_rust_s1(tmp_path_factory.mktemp("rust") / "s1.csv")
 
 
-S1_OUTPUTS = ["P", "P1", "P2", "x", "y", "av"]
+S1_OUTPUTS = ["P", "P1", "P2", "x", "y"]
 
 
 def simulate_s1(unzipdir, md, output_interval, set_input_derivatives):

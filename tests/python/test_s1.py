@@ -36,13 +36,6 @@ def check_steady_figures(k: util.KeyFigures):
     assert k.x_end <= 0.0 and k.y_end <= 0.0, (k.x_end, k.y_end)  # reseated
 
 
-def test_s1_input_follows_ramps(s1_ramp_100us):
-    """With input derivatives the FMU sees the ramps (fmpy records the av it set)."""
-    res = s1_ramp_100us
-    t = res["time"]
-    assert np.max(np.abs(res["av"] - util.av_s1(t))) < 1e-12
-
-
 def test_s1_figures_100us(s1_ramp_100us):
     k = figures(s1_ramp_100us)
     print("S1, fmpy, input derivatives, 0.1 ms:", k.table())

@@ -37,6 +37,31 @@ KY = 35000.0
 DP = 3e-3
 
 
+def fix_fmpy_input_derivatives():
+    """Work around a bug of fmpy 0.3.32 (fmpy/simulation.py, Input.__init__): the buffer for the
+    input derivatives is allocated with 9 elements whatever the number of continuous inputs, so
+    `simulate_fmu(..., set_input_derivatives=True)` raises "ValueError: Can only assign sequence
+    of same size" unless an FMU has exactly 9 of them (ours has 3). This resizes the buffer to
+    the number of inputs; everything else (which values and derivatives fmpy sets, and when)
+    is fmpy's own code. Idempotent."""
+    import fmpy.simulation as sim
+
+    if getattr(sim.Input, "_derivative_buffer_fixed", False):
+        return
+    original = sim.Input.__init__
+
+    def __init__(self, *args, **kwargs):
+        original(self, *args, **kwargs)
+        if getattr(self, "continuous", None):
+            self.continuous = [
+                c._replace(derivatives=(type(c.values)._type_ * len(c.values))())
+                for c in self.continuous
+            ]
+
+    sim.Input.__init__ = __init__
+    sim.Input._derivative_buffer_fixed = True
+
+
 def ramp(t, t0, t1, a, b):
     """MODEL.md's ramp(t, t0, t1, a, b): a before t0, b after t1, linear between."""
     t = np.asarray(t, dtype=float)

@@ -100,4 +100,25 @@ pub trait Fmi2Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// stays at its last good state; `time()` then tells where it stopped
     /// (fmi2LastSuccessfulTime).
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError>;
+
+    /// fmi2GetDirectionalDerivative: `dv_unknown[i] = sum_j d unknowns[i] /
+    /// d knowns[j] * dv_known[j]` (the layer has checked the lengths). Default:
+    /// not supported (providesDirectionalDerivative="false").
+    fn directional_derivative(
+        &self,
+        unknowns: &[ValueReference],
+        knowns: &[ValueReference],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let _ = (unknowns, knowns, dv_known, dv_unknown);
+        Err(ModelError::error("not supported by this model (providesDirectionalDerivative=\"false\")"))
+    }
+
+    /// Check a model restored by fmi2DeSerializeFMUstate (the bytes passed the
+    /// layer's checksum, but may come from a crafted file): state values
+    /// finite, parameters in range, ... Default: accept.
+    fn validate_restored(&self) -> Result<(), ModelError> {
+        Ok(())
+    }
 }

@@ -189,8 +189,12 @@ type Vr = *const fmi2ValueReference;
 
 pub type fmi2GetTypesPlatformTYPE = unsafe extern "C" fn() -> *const c_char;
 pub type fmi2GetVersionTYPE = unsafe extern "C" fn() -> *const c_char;
-pub type fmi2SetDebugLoggingTYPE =
-    unsafe extern "C" fn(c: C, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> S;
+pub type fmi2SetDebugLoggingTYPE = unsafe extern "C" fn(
+    c: C,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> S;
 pub type fmi2InstantiateTYPE = unsafe extern "C" fn(
     instanceName: fmi2String,
     fmuType: fmi2Type,
@@ -213,21 +217,33 @@ pub type fmi2EnterInitializationModeTYPE = unsafe extern "C" fn(c: C) -> S;
 pub type fmi2ExitInitializationModeTYPE = unsafe extern "C" fn(c: C) -> S;
 pub type fmi2TerminateTYPE = unsafe extern "C" fn(c: C) -> S;
 pub type fmi2ResetTYPE = unsafe extern "C" fn(c: C) -> S;
-pub type fmi2GetRealTYPE = unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *mut fmi2Real) -> S;
-pub type fmi2GetIntegerTYPE = unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *mut fmi2Integer) -> S;
-pub type fmi2GetBooleanTYPE = unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *mut fmi2Boolean) -> S;
-pub type fmi2GetStringTYPE = unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *mut fmi2String) -> S;
-pub type fmi2SetRealTYPE = unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *const fmi2Real) -> S;
-pub type fmi2SetIntegerTYPE = unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *const fmi2Integer) -> S;
-pub type fmi2SetBooleanTYPE = unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *const fmi2Boolean) -> S;
-pub type fmi2SetStringTYPE = unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *const fmi2String) -> S;
+pub type fmi2GetRealTYPE =
+    unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *mut fmi2Real) -> S;
+pub type fmi2GetIntegerTYPE =
+    unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *mut fmi2Integer) -> S;
+pub type fmi2GetBooleanTYPE =
+    unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *mut fmi2Boolean) -> S;
+pub type fmi2GetStringTYPE =
+    unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *mut fmi2String) -> S;
+pub type fmi2SetRealTYPE =
+    unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *const fmi2Real) -> S;
+pub type fmi2SetIntegerTYPE =
+    unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *const fmi2Integer) -> S;
+pub type fmi2SetBooleanTYPE =
+    unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *const fmi2Boolean) -> S;
+pub type fmi2SetStringTYPE =
+    unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, value: *const fmi2String) -> S;
 pub type fmi2GetFMUstateTYPE = unsafe extern "C" fn(c: C, FMUstate: *mut fmi2FMUstate) -> S;
 pub type fmi2SetFMUstateTYPE = unsafe extern "C" fn(c: C, FMUstate: fmi2FMUstate) -> S;
 pub type fmi2FreeFMUstateTYPE = unsafe extern "C" fn(c: C, FMUstate: *mut fmi2FMUstate) -> S;
 pub type fmi2SerializedFMUstateSizeTYPE =
     unsafe extern "C" fn(c: C, FMUstate: fmi2FMUstate, size: *mut usize) -> S;
-pub type fmi2SerializeFMUstateTYPE =
-    unsafe extern "C" fn(c: C, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> S;
+pub type fmi2SerializeFMUstateTYPE = unsafe extern "C" fn(
+    c: C,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> S;
 pub type fmi2DeSerializeFMUstateTYPE = unsafe extern "C" fn(
     c: C,
     serializedState: *const fmi2Byte,
@@ -245,7 +261,8 @@ pub type fmi2GetDirectionalDerivativeTYPE = unsafe extern "C" fn(
 ) -> S;
 // Model Exchange
 pub type fmi2EnterEventModeTYPE = unsafe extern "C" fn(c: C) -> S;
-pub type fmi2NewDiscreteStatesTYPE = unsafe extern "C" fn(c: C, fmi2eventInfo: *mut fmi2EventInfo) -> S;
+pub type fmi2NewDiscreteStatesTYPE =
+    unsafe extern "C" fn(c: C, fmi2eventInfo: *mut fmi2EventInfo) -> S;
 pub type fmi2EnterContinuousTimeModeTYPE = unsafe extern "C" fn(c: C) -> S;
 pub type fmi2CompletedIntegratorStepTYPE = unsafe extern "C" fn(
     c: C,
@@ -254,17 +271,30 @@ pub type fmi2CompletedIntegratorStepTYPE = unsafe extern "C" fn(
     terminateSimulation: *mut fmi2Boolean,
 ) -> S;
 pub type fmi2SetTimeTYPE = unsafe extern "C" fn(c: C, time: fmi2Real) -> S;
-pub type fmi2SetContinuousStatesTYPE = unsafe extern "C" fn(c: C, x: *const fmi2Real, nx: usize) -> S;
-pub type fmi2GetDerivativesTYPE = unsafe extern "C" fn(c: C, derivatives: *mut fmi2Real, nx: usize) -> S;
-pub type fmi2GetEventIndicatorsTYPE = unsafe extern "C" fn(c: C, eventIndicators: *mut fmi2Real, ni: usize) -> S;
+pub type fmi2SetContinuousStatesTYPE =
+    unsafe extern "C" fn(c: C, x: *const fmi2Real, nx: usize) -> S;
+pub type fmi2GetDerivativesTYPE =
+    unsafe extern "C" fn(c: C, derivatives: *mut fmi2Real, nx: usize) -> S;
+pub type fmi2GetEventIndicatorsTYPE =
+    unsafe extern "C" fn(c: C, eventIndicators: *mut fmi2Real, ni: usize) -> S;
 pub type fmi2GetContinuousStatesTYPE = unsafe extern "C" fn(c: C, x: *mut fmi2Real, nx: usize) -> S;
 pub type fmi2GetNominalsOfContinuousStatesTYPE =
     unsafe extern "C" fn(c: C, x_nominal: *mut fmi2Real, nx: usize) -> S;
 // Co-Simulation
-pub type fmi2SetRealInputDerivativesTYPE =
-    unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, order: *const fmi2Integer, value: *const fmi2Real) -> S;
-pub type fmi2GetRealOutputDerivativesTYPE =
-    unsafe extern "C" fn(c: C, vr: Vr, nvr: usize, order: *const fmi2Integer, value: *mut fmi2Real) -> S;
+pub type fmi2SetRealInputDerivativesTYPE = unsafe extern "C" fn(
+    c: C,
+    vr: Vr,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> S;
+pub type fmi2GetRealOutputDerivativesTYPE = unsafe extern "C" fn(
+    c: C,
+    vr: Vr,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> S;
 pub type fmi2DoStepTYPE = unsafe extern "C" fn(
     c: C,
     currentCommunicationPoint: fmi2Real,
@@ -272,11 +302,16 @@ pub type fmi2DoStepTYPE = unsafe extern "C" fn(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> S;
 pub type fmi2CancelStepTYPE = unsafe extern "C" fn(c: C) -> S;
-pub type fmi2GetStatusTYPE = unsafe extern "C" fn(c: C, s: fmi2StatusKind, value: *mut fmi2Status) -> S;
-pub type fmi2GetRealStatusTYPE = unsafe extern "C" fn(c: C, s: fmi2StatusKind, value: *mut fmi2Real) -> S;
-pub type fmi2GetIntegerStatusTYPE = unsafe extern "C" fn(c: C, s: fmi2StatusKind, value: *mut fmi2Integer) -> S;
-pub type fmi2GetBooleanStatusTYPE = unsafe extern "C" fn(c: C, s: fmi2StatusKind, value: *mut fmi2Boolean) -> S;
-pub type fmi2GetStringStatusTYPE = unsafe extern "C" fn(c: C, s: fmi2StatusKind, value: *mut fmi2String) -> S;
+pub type fmi2GetStatusTYPE =
+    unsafe extern "C" fn(c: C, s: fmi2StatusKind, value: *mut fmi2Status) -> S;
+pub type fmi2GetRealStatusTYPE =
+    unsafe extern "C" fn(c: C, s: fmi2StatusKind, value: *mut fmi2Real) -> S;
+pub type fmi2GetIntegerStatusTYPE =
+    unsafe extern "C" fn(c: C, s: fmi2StatusKind, value: *mut fmi2Integer) -> S;
+pub type fmi2GetBooleanStatusTYPE =
+    unsafe extern "C" fn(c: C, s: fmi2StatusKind, value: *mut fmi2Boolean) -> S;
+pub type fmi2GetStringStatusTYPE =
+    unsafe extern "C" fn(c: C, s: fmi2StatusKind, value: *mut fmi2String) -> S;
 
 /// Every function of `fmi2Functions.h`, in the header's order (common, Model
 /// Exchange, Co-Simulation): the names a binary FMU must export.
@@ -358,10 +393,17 @@ mod tests {
     #[test]
     fn enumerator_values_match_the_header() {
         use fmi2Status::*;
-        let v: Vec<i32> = [fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending]
-            .iter()
-            .map(|s| *s as i32)
-            .collect();
+        let v: Vec<i32> = [
+            fmi2OK,
+            fmi2Warning,
+            fmi2Discard,
+            fmi2Error,
+            fmi2Fatal,
+            fmi2Pending,
+        ]
+        .iter()
+        .map(|s| *s as i32)
+        .collect();
         assert_eq!(v, [0, 1, 2, 3, 4, 5]);
         assert_eq!(fmi2Type::fmi2ModelExchange.0, 0);
         assert_eq!(fmi2Type::fmi2CoSimulation.0, 1);
@@ -376,7 +418,11 @@ mod tests {
     #[cfg(target_pointer_width = "64")]
     #[test]
     fn callback_functions_layout_matches_the_header() {
-        assert_eq!(size_of::<Option<fmi2CallbackLogger>>(), 8, "nullable fn pointer");
+        assert_eq!(
+            size_of::<Option<fmi2CallbackLogger>>(),
+            8,
+            "nullable fn pointer"
+        );
         assert_eq!(size_of::<fmi2CallbackFunctions>(), 40);
         assert_eq!(align_of::<fmi2CallbackFunctions>(), 8);
         assert_eq!(offset_of!(fmi2CallbackFunctions, logger), 0);
@@ -394,8 +440,14 @@ mod tests {
         assert_eq!(align_of::<fmi2EventInfo>(), 8);
         assert_eq!(offset_of!(fmi2EventInfo, newDiscreteStatesNeeded), 0);
         assert_eq!(offset_of!(fmi2EventInfo, terminateSimulation), 4);
-        assert_eq!(offset_of!(fmi2EventInfo, nominalsOfContinuousStatesChanged), 8);
-        assert_eq!(offset_of!(fmi2EventInfo, valuesOfContinuousStatesChanged), 12);
+        assert_eq!(
+            offset_of!(fmi2EventInfo, nominalsOfContinuousStatesChanged),
+            8
+        );
+        assert_eq!(
+            offset_of!(fmi2EventInfo, valuesOfContinuousStatesChanged),
+            12
+        );
         assert_eq!(offset_of!(fmi2EventInfo, nextEventTimeDefined), 16);
         assert_eq!(offset_of!(fmi2EventInfo, nextEventTime), 24);
     }

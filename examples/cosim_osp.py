@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""The valve in a circuit through libcosim (OSP), issue 6 (b).
+
+Loads examples/cosim_osp/OspSystemStructure.xml (pilot_valve.fmu + pump_circuit.fmu, fixed-step
+Jacobi algorithm, 1e-4 s), drives the DCV area av of scenario C1 with an override manipulator
+(av(t_k) held over each step: libcosim gives no input derivatives), records the exchanged
+variables after every step with a last-value observer, writes CSV + PNG.
+
+    python examples/cosim_osp.py [--config XML] [--t-end 1.5] [--csv out.csv] [--png out.png]
+
+libcosim's time is integer nanoseconds; 1e-4 s = 100000 ns exactly, so t_k = k h has no drift.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+from cosim_jacobi import av_c1, plot  # noqa: E402
+
+CONFIG = HERE / "cosim_osp" / "OspSystemStructure.xml"
+# column -> (simulator, variable)
+RECORD = {
+    "P": ("valve", "P"),
+    "P1": ("valve", "P1"),
+    "P2": ("valve", "P2"),
+    "x": ("valve", "x"),
+    "y": ("valve", "y"),
+    "Qp": ("valve", "Qp"),
+    "Ph": ("pump", "Ph"),
+    "Q": ("pump", "Q"),
+    "av": ("valve", "av"),
+}
+
+
+def run_osp(config=CONFIG, t_end=1.5, record=None, av=av_c1):
+    """Run the system structure `config` to t_end with av(t) set on simulator 'valve' at
+    every step. Returns a structured array: time + the `record` columns ({column: (sim, var)};
+    simulators absent from the config are skipped) at t_k = k h, k = 0..n."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    log_output_level(CosimLogLevel.WARNING)
+    record = dict(RECORD if record is None else record)
+    ex = CosimExecution.from_osp_config_file(str(config))
+    if ex is None:
+        raise RuntimeError(f"libcosim could not load {config}")
+    names = {}
+    for info in ex.slave_infos():
+        names[info.name.decode()] = info.index
+    vrs = {}
+    for sname, idx in names.items():
+        vrs[sname] = {v.name.decode(): v.reference for v in ex.slave_variables(idx)}
+    record = {c: sv for c, sv in record.items() if sv[0] in names}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    man = CosimManipulator.create_override()
+    ex.add_manipulator(man)
+    h_ns = 100_000  # must equal BaseStepSize of the config
+    h = h_ns * 1e-9
+    n = int(round(t_end / h))
+    cols = ["time", *record]
+    out = np.zeros(n + 1, dtype=[(c, np.float64) for c in cols])
+    iv = names["valve"]
+    av_vr = vrs["valve"]["av"]
+
+    def sample(k):
+        row = [k * h]
+        for c, (s, v) in record.items():
+            row.append(obs.last_real_values(names[s], [vrs[s][v]])[0])
+        out[k] = tuple(row)
+
+    for k in range(n):
+        man.slave_real_values(iv, [av_vr], [av(k * h)])
+        if not ex.step():
+            raise RuntimeError(f"libcosim step {k} (t = {k * h:g} s) failed: {ex.status()}")
+        if k == 0:
+            out[0] = tuple([0.0] + [np.nan] * len(record))  # t = 0 is before the first step
+        sample(k + 1)
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--config", default=str(CONFIG))
+    ap.add_argument("--t-end", type=float, default=1.5)
+    ap.add_argument("--csv", default="cosim_osp.csv")
+    ap.add_argument("--png", default="cosim_osp.png")
+    a = ap.parse_args(argv)
+    t0 = time.perf_counter()
+    data = run_osp(a.config, a.t_end)
+    print(f"{len(data) - 1} libcosim steps in {time.perf_counter() - t0:.2f} s")
+    write_csv_any(data, a.csv)
+    if "Q" in data.dtype.names and "Ph" in data.dtype.names:
+        plot(data, a.png, title="C1 through libcosim (OSP)")
+    print(f"wrote {a.csv}")
+
+
+def write_csv_any(data, path):
+    cols = list(data.dtype.names)
+    np.savetxt(path, data.view((np.float64, len(cols))), delimiter=",", header=",".join(cols),
+               comments="", fmt="%.10e")
+
+
+if __name__ == "__main__":
+    main()

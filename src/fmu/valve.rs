@@ -1,0 +1,522 @@
+//! [`Valve`]: the valve model of MODEL.md behind the generic FMI 2.0 layer
+//! ([`crate::fmi2::Fmi2Model`]). Variables are addressed by the value
+//! references of modelDescription.xml (the generated [`super::md`] table);
+//! all quantities SI (pressures Pa gauge, flows m3/s, lifts m, areas m2).
+#![allow(non_snake_case)]
+
+use super::md;
+use super::variables::{Causality, VarType, Variability, VariableInfo};
+use crate::fmi2::{Fmi2Model, ModelError, Phase, ValueReference};
+use crate::model::{
+    self, idx, rest_state, Inputs, Outputs, ParamValues, Params, State, PARAM_SPECS,
+};
+use crate::simulator::ValveSim;
+use serde::{Deserialize, Serialize};
+
+/// The valve as an FMI 2.0 co-simulation slave.
+///
+/// Before `fmi2ExitInitializationMode` it holds what the importer set
+/// (parameters, inputs, input slopes, `steady_init`); the integrator
+/// ([`ValveSim`]) is created by [`Fmi2Model::exit_initialization`]. `Clone`
+/// copies plain data (no heap): FMU states are clones.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Valve {
+    /// Parameter values as set (MODEL.md 8). Each value was accepted by
+    /// [`Params::new`] unless the only rule it broke is one between parameters
+    /// named after another parameter (checked again at initialisation).
+    params: ParamValues,
+    /// Inputs `[av, Qp, Pt]` as set before initialisation [m2, m3/s, Pa].
+    inputs: Inputs,
+    /// Input slopes (fmi2SetRealInputDerivatives) set before initialisation [unit/s].
+    slopes: Inputs,
+    /// MODEL.md 8: start at the equilibrium instead of the rest state.
+    steady_init: bool,
+    /// Relative tolerance of the integrator (fmi2SetupExperiment; default: the XML's 1e-6).
+    rtol: f64,
+    /// fmi2SetupExperiment start time [s].
+    start_time: f64,
+    /// fmi2SetupExperiment stop time [s], if defined.
+    stop_time: Option<f64>,
+    /// The running simulation, after initialisation.
+    sim: Option<ValveSim>,
+}
+
+/// The input field of `u` named `name` (MODEL.md 2).
+fn input_mut<'a>(u: &'a mut Inputs, name: &str) -> Option<&'a mut f64> {
+    match name {
+        "av" => Some(&mut u.av),
+        "Qp" => Some(&mut u.Qp),
+        "Pt" => Some(&mut u.Pt),
+        _ => None,
+    }
+}
+
+fn input_get(u: &Inputs, name: &str) -> Option<f64> {
+    let mut u = *u;
+    input_mut(&mut u, name).map(|v| *v)
+}
+
+fn type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+/// The variable with value reference `vr`, which must be of type `ty`.
+fn lookup(vr: ValueReference, ty: VarType) -> Result<&'static VariableInfo, ModelError> {
+    match md::variable(vr) {
+        Some(v) if v.ty == ty => Ok(v),
+        Some(v) => Err(ModelError::error(format!(
+            "value reference {vr} is `{}`, a {}, not a {} variable",
+            v.name,
+            type_name(v.ty),
+            type_name(ty)
+        ))),
+        None => Err(ModelError::error(format!(
+            "no {} variable has value reference {vr}",
+            type_name(ty)
+        ))),
+    }
+}
+
+/// The value of the output with value reference `vr` at state `x` with flows `q`.
+fn output_value(vr: ValueReference, x: &State, q: &Outputs) -> Option<f64> {
+    Some(match vr {
+        md::VR_P => x[idx::P],
+        md::VR_P1 => x[idx::P1],
+        md::VR_P2 => x[idx::P2],
+        md::VR_x => x[idx::X],
+        md::VR_vx => x[idx::VX],
+        md::VR_y => x[idx::Y],
+        md::VR_vy => x[idx::VY],
+        md::VR_Q1 => q.Q1,
+        md::VR_Q2 => q.Q2,
+        md::VR_Qv => q.Qv,
+        md::VR_Qts => q.Qts,
+        md::VR_Qtp => q.Qtp,
+        md::VR_Ql => q.Ql,
+        md::VR_Qrv => q.Qrv,
+        _ => return None,
+    })
+}
+
+impl Valve {
+    /// The running simulation, if initialised.
+    #[must_use]
+    pub fn sim(&self) -> Option<&ValveSim> {
+        self.sim.as_ref()
+    }
+
+    /// The parameter values as set.
+    #[must_use]
+    pub fn param_values(&self) -> &ParamValues {
+        &self.params
+    }
+
+    /// The stop time of fmi2SetupExperiment [s], if one was given.
+    #[must_use]
+    pub fn stop_time(&self) -> Option<f64> {
+        self.stop_time
+    }
+
+    /// The validated parameters (an error names the offending parameter).
+    fn checked_params(&self) -> Result<Params, ModelError> {
+        Params::new(self.params).map_err(|e| ModelError::error(e.to_string()))
+    }
+
+    /// The initial state for the current parameters and inputs: the rest state,
+    /// or with `steady_init` the equilibrium found from it (MODEL.md 8).
+    fn initial_state(&self, p: &Params) -> Result<State, ModelError> {
+        let rest = rest_state(&self.inputs);
+        if self.steady_init {
+            model::steady_init(p, &self.inputs, &rest)
+                .map_err(|e| ModelError::error(format!("steady_init: {e}")))
+        } else {
+            Ok(rest)
+        }
+    }
+
+    /// The state and flows now: of the simulation, or before initialisation
+    /// those of the initial state (the FMI initial unknowns).
+    fn state_and_flows(&self) -> Result<(State, Outputs), ModelError> {
+        match &self.sim {
+            Some(sim) => Ok((*sim.state(), sim.outputs())),
+            None => {
+                let p = self.checked_params()?;
+                let x = self.initial_state(&p)?;
+                Ok((x, model::outputs(&p, &x, &self.inputs)))
+            }
+        }
+    }
+
+    fn set_input(&mut self, v: &VariableInfo, value: f64) -> Result<(), ModelError> {
+        let name = v.name;
+        let mut u = self.sim.as_ref().map_or(self.inputs, ValveSim::inputs);
+        *input_mut(&mut u, name)
+            .ok_or_else(|| ModelError::error(format!("`{name}` is not an input")))? = value;
+        u.validate().map_err(|e| ModelError::error(e.to_string()))?;
+        // A new value starts a new polynomial: its own slope is zero until
+        // fmi2SetRealInputDerivatives gives one; the other inputs keep theirs.
+        match &mut self.sim {
+            None => {
+                self.inputs = u;
+                if let Some(s) = input_mut(&mut self.slopes, name) {
+                    *s = 0.0;
+                }
+            }
+            Some(sim) => {
+                let mut du = sim.input_slopes();
+                sim.set_inputs(u);
+                if let Some(s) = input_mut(&mut du, name) {
+                    *s = 0.0;
+                }
+                if du
+                    != (Inputs {
+                        av: 0.0,
+                        Qp: 0.0,
+                        Pt: 0.0,
+                    })
+                {
+                    sim.set_input_slopes(du);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn set_parameter(
+        &mut self,
+        v: &VariableInfo,
+        value: f64,
+        phase: Phase,
+    ) -> Result<(), ModelError> {
+        let name = v.name;
+        let running = phase == Phase::Running || self.sim.is_some();
+        if running && v.variability != Variability::Tunable {
+            return Err(ModelError::error(format!(
+                "`{name}` is a fixed parameter: it can be set only before fmi2ExitInitializationMode"
+            )));
+        }
+        let mut candidate = self.params;
+        candidate
+            .set(name, value)
+            .map_err(|e| ModelError::error(e.to_string()))?;
+        match Params::new(candidate) {
+            Ok(p) => {
+                if let Some(sim) = &mut self.sim {
+                    sim.set_params(p);
+                }
+                self.params = candidate;
+                Ok(())
+            }
+            // A rule of this parameter (its range, or a rule between
+            // parameters named after it): rejected, the stored value unchanged.
+            Err(e) if e.name == name || running => Err(ModelError::error(e.to_string())),
+            // A rule named after another parameter (e.g. `V1 > As xmax` after a
+            // larger `Ds`): accepted, so that related parameters can be set in
+            // any order; fmi2ExitInitializationMode fails if it still holds.
+            Err(_) => {
+                self.params = candidate;
+                Ok(())
+            }
+        }
+    }
+}
+
+impl Fmi2Model for Valve {
+    const GUID: &'static str = md::GUID;
+    const MODEL_IDENTIFIER: &'static str = md::MODEL_IDENTIFIER;
+
+    /// The start values of modelDescription.xml (equal to the code's defaults,
+    /// see the tests): MODEL.md 8 parameters, `Inputs::default()`, rest start.
+    fn new() -> Self {
+        let zero = Inputs {
+            av: 0.0,
+            Qp: 0.0,
+            Pt: 0.0,
+        };
+        Self {
+            params: ParamValues::default(),
+            inputs: Inputs::default(),
+            slopes: zero,
+            steady_init: false,
+            rtol: md::DEFAULT_TOLERANCE,
+            start_time: md::DEFAULT_START_TIME,
+            stop_time: None,
+            sim: None,
+        }
+    }
+
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), ModelError> {
+        if self.sim.is_some() {
+            return Err(ModelError::error(
+                "fmi2SetupExperiment after initialisation",
+            ));
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+                return Err(ModelError::error(format!(
+                    "tolerance {tol} must be in (0, 1)"
+                )));
+            }
+        }
+        if !start_time.is_finite() {
+            return Err(ModelError::error(format!(
+                "startTime {start_time} must be finite"
+            )));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return Err(ModelError::error(format!(
+                    "stopTime {stop} must be finite and >= startTime {start_time}"
+                )));
+            }
+        }
+        self.rtol = tolerance.unwrap_or(md::DEFAULT_TOLERANCE);
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        Ok(())
+    }
+
+    fn enter_initialization(&mut self) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// Validates the parameters (an error names the parameter), starts the
+    /// integrator at the start time at the rest state, applies the input
+    /// slopes, and with `steady_init` moves to the equilibrium (MODEL.md 8).
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
+        if self.sim.is_some() {
+            return Err(ModelError::error("already initialised"));
+        }
+        let p = self.checked_params()?;
+        self.inputs
+            .validate()
+            .map_err(|e| ModelError::error(e.to_string()))?;
+        let mut sim = ValveSim::new(p, self.inputs, self.start_time, self.rtol)
+            .map_err(|e| ModelError::error(format!("cannot start the integrator: {e}")))?;
+        if self.slopes
+            != (Inputs {
+                av: 0.0,
+                Qp: 0.0,
+                Pt: 0.0,
+            })
+        {
+            sim.set_input_slopes(self.slopes);
+        }
+        if self.steady_init {
+            sim.steady_init()
+                .map_err(|e| ModelError::error(e.to_string()))?;
+        }
+        self.sim = Some(sim);
+        Ok(())
+    }
+
+    fn get_real(&self, vr: ValueReference) -> Result<f64, ModelError> {
+        let v = lookup(vr, VarType::Real)?;
+        match v.causality {
+            Causality::Output => {
+                let (x, q) = self.state_and_flows()?;
+                output_value(vr, &x, &q).ok_or_else(|| {
+                    ModelError::error(format!("output `{}` is not computed by this FMU", v.name))
+                })
+            }
+            Causality::Input => {
+                let u = self.sim.as_ref().map_or(self.inputs, ValveSim::inputs);
+                input_get(&u, v.name)
+                    .ok_or_else(|| ModelError::error(format!("`{}` is not an input", v.name)))
+            }
+            Causality::Parameter => self.params.get(v.name).ok_or_else(|| {
+                ModelError::error(format!("`{}` is not a parameter of the model", v.name))
+            }),
+            _ => Err(ModelError::error(format!("`{}` cannot be read", v.name))),
+        }
+    }
+
+    fn set_real(&mut self, vr: ValueReference, value: f64, phase: Phase) -> Result<(), ModelError> {
+        let v = lookup(vr, VarType::Real)?;
+        if !value.is_finite() {
+            return Err(ModelError::error(format!(
+                "`{}` = {value}: must be finite",
+                v.name
+            )));
+        }
+        match v.causality {
+            Causality::Input => self.set_input(v, value),
+            Causality::Parameter => self.set_parameter(v, value, phase),
+            _ => Err(ModelError::error(format!(
+                "`{}` is an output of the FMU (computed, not settable)",
+                v.name
+            ))),
+        }
+    }
+
+    fn get_integer(&self, vr: ValueReference) -> Result<i32, ModelError> {
+        lookup(vr, VarType::Integer).map(|_| 0)
+    }
+
+    fn set_integer(
+        &mut self,
+        vr: ValueReference,
+        _value: i32,
+        _phase: Phase,
+    ) -> Result<(), ModelError> {
+        lookup(vr, VarType::Integer).map(|_| ())
+    }
+
+    fn get_boolean(&self, vr: ValueReference) -> Result<bool, ModelError> {
+        let v = lookup(vr, VarType::Boolean)?;
+        match vr {
+            md::VR_steady_init => Ok(self.steady_init),
+            _ => Err(ModelError::error(format!("`{}` cannot be read", v.name))),
+        }
+    }
+
+    fn set_boolean(
+        &mut self,
+        vr: ValueReference,
+        value: bool,
+        phase: Phase,
+    ) -> Result<(), ModelError> {
+        let v = lookup(vr, VarType::Boolean)?;
+        if phase == Phase::Running || self.sim.is_some() {
+            return Err(ModelError::error(format!(
+                "`{}` is a fixed parameter: it can be set only before fmi2ExitInitializationMode",
+                v.name
+            )));
+        }
+        match vr {
+            md::VR_steady_init => {
+                self.steady_init = value;
+                Ok(())
+            }
+            _ => Err(ModelError::error(format!("`{}` cannot be set", v.name))),
+        }
+    }
+
+    fn get_string(&self, vr: ValueReference) -> Result<&str, ModelError> {
+        lookup(vr, VarType::String).map(|_| "")
+    }
+
+    fn set_string(
+        &mut self,
+        vr: ValueReference,
+        _value: &str,
+        _phase: Phase,
+    ) -> Result<(), ModelError> {
+        lookup(vr, VarType::String).map(|_| ())
+    }
+
+    /// `order` 1: from now on the input follows `u(t) = u(now) + value (t - now)`
+    /// (`av` clamped at 0), MODEL.md 9.
+    fn set_real_input_derivative(
+        &mut self,
+        vr: ValueReference,
+        order: i32,
+        value: f64,
+    ) -> Result<(), ModelError> {
+        let v = lookup(vr, VarType::Real)?;
+        if v.causality != Causality::Input {
+            return Err(ModelError::error(format!(
+                "`{}` is not an input: it has no input derivative",
+                v.name
+            )));
+        }
+        if order != 1 {
+            return Err(ModelError::error(format!(
+                "`{}`: derivative order {order} is not supported (only 1: the inputs are interpolated linearly)",
+                v.name
+            )));
+        }
+        if !value.is_finite() {
+            return Err(ModelError::error(format!(
+                "derivative of `{}` = {value}: must be finite",
+                v.name
+            )));
+        }
+        let mut du = self
+            .sim
+            .as_ref()
+            .map_or(self.slopes, ValveSim::input_slopes);
+        *input_mut(&mut du, v.name)
+            .ok_or_else(|| ModelError::error(format!("`{}` is not an input", v.name)))? = value;
+        match &mut self.sim {
+            None => self.slopes = du,
+            Some(sim) => sim.set_input_slopes(du),
+        }
+        Ok(())
+    }
+
+    fn get_real_output_derivative(
+        &self,
+        vr: ValueReference,
+        order: i32,
+    ) -> Result<f64, ModelError> {
+        let v = lookup(vr, VarType::Real)?;
+        Err(ModelError::error(format!(
+            "`{}`: output derivatives are not provided (maxOutputDerivativeOrder = 0, asked for order {order})",
+            v.name
+        )))
+    }
+
+    fn time(&self) -> f64 {
+        self.sim.as_ref().map_or(self.start_time, ValveSim::t)
+    }
+
+    /// A model from fmi2DeSerializeFMUstate: every stored number finite, the
+    /// inputs valid, the tolerance in (0, 1); once initialised, the state
+    /// finite and the parameters those in force (the `Params` of the
+    /// simulation were re-validated by their `Deserialize`).
+    fn validate_restored(&self) -> Result<(), ModelError> {
+        let bad = |what: &str| Err(ModelError::error(format!("restored FMU state: {what}")));
+        let finite = |u: &Inputs| u.to_array().iter().all(|x| x.is_finite());
+        if PARAM_SPECS
+            .iter()
+            .any(|p| !self.params.get(p.name).is_some_and(f64::is_finite))
+        {
+            return bad("a parameter is not finite");
+        }
+        if self.inputs.validate().is_err() || !finite(&self.slopes) {
+            return bad("invalid inputs or input slopes");
+        }
+        if !(self.rtol.is_finite() && self.rtol > 0.0 && self.rtol < 1.0) {
+            return bad("tolerance not in (0, 1)");
+        }
+        if !self.start_time.is_finite() || self.stop_time.is_some_and(|s| !s.is_finite()) {
+            return bad("start or stop time not finite");
+        }
+        if let Some(sim) = &self.sim {
+            if !sim.t().is_finite() || sim.state().iter().any(|x| !x.is_finite()) {
+                return bad("time or state not finite");
+            }
+            if sim.inputs().validate().is_err() || !finite(&sim.input_slopes()) {
+                return bad("invalid inputs of the simulation");
+            }
+            if *sim.params().values() != self.params {
+                return bad("the parameters differ from those of the simulation");
+            }
+        }
+        Ok(())
+    }
+
+    /// Integrates to exactly `t + h` [s]. A solver failure is fmi2Discard and
+    /// leaves the valve at the last accepted step (`time()`).
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
+        let sim = self
+            .sim
+            .as_mut()
+            .ok_or_else(|| ModelError::error("fmi2DoStep before initialisation"))?;
+        let t_end = t + h;
+        sim.advance_to(t_end).map_err(|e| {
+            ModelError::discard(format!("integration failed at t = {} s: {e}", sim.t()))
+        })
+    }
+}

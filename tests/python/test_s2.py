@@ -1,0 +1,84 @@
+"""S2 (MODEL.md section 9): DCV closed, Qp ramped 0 -> 60 L/min over 2 s and back over 2 s, for
+yo = 1, 2, 3, 4 mm, through fmpy with input derivatives.
+
+Cracking pressure: P at the first instant on the rising ramp at which the relief flow
+Qrv = Qts + Qtp + Ql exceeds 0.5 L/min (0.83 % of the 60 L/min rated flow; the leakage kl P alone
+is 0.12 L/min at 200 bar, so the threshold is crossed by the pilot, not by leakage). Linearly
+interpolated between the 1 ms samples.
+
+Expected: increasing in yo and nearly linear, the pilot balance P2 aP0 ~ ky yo giving a slope near
+ky / aP0 = 49.5 bar/mm. Tolerances: residual of a straight-line fit within 2 % of the span of the
+four cracking pressures; slope within 10 % of ky / aP0 (the jet force, the area aP(y) and the
+drops across the damping orifices at the crossing make the rest).
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import util
+from util import BAR, LPM, MM
+
+THRESHOLD = 0.5 * LPM
+
+
+def crack(res):
+    t, P, Q = res["time"], res["P"], res["Qrv"]
+    rising = t <= 2.0
+    i = int(np.flatnonzero(rising & (Q > THRESHOLD))[0])
+    w = (THRESHOLD - Q[i - 1]) / (Q[i] - Q[i - 1])
+    return float(P[i - 1] + w * (P[i] - P[i - 1])), float(t[i - 1] + w * (t[i] - t[i - 1]))
+
+
+@pytest.fixture(scope="module")
+def s2_runs(unzipdir, md):
+    from fmpy import simulate_fmu
+
+    runs = {}
+    for yo_mm in [1, 2, 3, 4]:
+        runs[yo_mm] = simulate_fmu(
+            unzipdir,
+            model_description=md,
+            start_time=0.0,
+            stop_time=4.0,
+            output_interval=1e-3,
+            input=util.s2_input(),
+            set_input_derivatives=True,
+            start_values={"yo": yo_mm * MM},
+            output=["P", "P2", "x", "y", "Qrv", "Qp"],
+        )
+    return runs
+
+
+def test_s2_cracking_pressure_increasing_and_linear_in_yo(s2_runs):
+    yo = np.array(sorted(s2_runs), dtype=float)
+    pc, tc = zip(*(crack(s2_runs[k]) for k in sorted(s2_runs)))
+    pc = np.array(pc)
+    for k, p, t in zip(yo, pc, tc):
+        r = s2_runs[int(k)]
+        i_max = int(np.argmin(np.abs(r["time"] - 2.0)))
+        i_30u = int(np.argmin(np.abs(r["time"] - 1.0)))
+        i_30d = int(np.argmin(np.abs(r["time"] - 3.0)))
+        print(
+            f"yo = {k:.0f} mm: cracking {p / BAR:7.2f} bar (t = {t:.4f} s, Qp = "
+            f"{30 * t:.2f} L/min); P at 60 L/min {r['P'][i_max] / BAR:7.2f} bar; "
+            f"at 30 L/min rising {r['P'][i_30u] / BAR:7.2f}, falling {r['P'][i_30d] / BAR:7.2f} bar"
+        )
+    assert np.all(np.diff(pc) > 0), pc / BAR
+    a, b, resid = util.linear_fit(yo * MM, pc)
+    span = pc[-1] - pc[0]
+    slope_ref = util.KY / (math.pi * util.DP**2 / 4)
+    print(
+        f"linear fit: slope {b * MM / BAR:.2f} bar/mm (ky/aP0 = {slope_ref * MM / BAR:.2f}), "
+        f"max residual {resid / BAR:.3f} bar = {100 * resid / span:.2f} % of the span"
+    )
+    assert resid <= 0.02 * span
+    assert abs(b - slope_ref) <= 0.10 * slope_ref
+
+
+def test_s2_relieves_the_pump_flow_at_the_top(s2_runs):
+    """At the top of the ramp (60 L/min) the valve passes the whole pump flow: Qrv ~ Qp."""
+    for k, r in s2_runs.items():
+        i = int(np.argmin(np.abs(r["time"] - 2.0)))
+        assert abs(r["Qrv"][i] - r["Qp"][i]) < 0.02 * r["Qp"][i], (k, r["Qrv"][i], r["Qp"][i])

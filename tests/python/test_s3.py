@@ -1,0 +1,73 @@
+"""S3 (MODEL.md section 9): S1 with its ramps replaced by steps (av 2e-5 -> 0 at t = 0.1 s and
+0 -> 2e-5 at t = 1.0 s, on every grid), communication steps 1e-3, 1e-4 and 1e-5 s through
+fmpy's FMU2Slave in a manual loop (150,000 DoSteps for 1e-5 s). The trajectories must agree at
+the common 1 ms points within 0.02 bar (P, P1, P2)."""
+
+import time
+
+import numpy as np
+import pytest
+
+import util
+from util import BAR, MM
+
+NAMES = ["P", "P1", "P2", "x", "y"]
+
+
+def run_s3(unzipdir, md, h):
+    """S3 with communication step h; returns the outputs at every 1 ms point (1501 x 5)."""
+    per_ms = int(round(1e-3 / h))
+    n = 1500 * per_ms
+    k_close, k_open = int(round(0.1 / h)), int(round(1.0 / h))
+    s = util.Slave(unzipdir, md, name=f"s3_{h:g}")
+    try:
+        s.init(av=util.AV_OPEN, Qp=util.QP, Pt=0.0)
+        vr_av = s.refs(["av"])
+        vr_out = s.refs(NAMES)
+        fmu = s.fmu
+        out = np.empty((1501, len(NAMES)))
+        out[0] = fmu.getReal(vr_out)
+        t0 = time.perf_counter()
+        for k in range(n):
+            if k == k_close:
+                fmu.setReal(vr_av, [0.0])
+            elif k == k_open:
+                fmu.setReal(vr_av, [util.AV_OPEN])
+            fmu.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+            if (k + 1) % per_ms == 0:
+                out[(k + 1) // per_ms] = fmu.getReal(vr_out)
+        wall = time.perf_counter() - t0
+    finally:
+        s.free()
+    print(f"S3 h = {h:g} s: {n} DoSteps in {wall:.2f} s ({1e6 * wall / n:.2f} us per step "
+          f"incl. Python); P(0.9) = {out[900, 0] / BAR:.4f} bar")
+    return out
+
+
+@pytest.fixture(scope="module")
+def s3_runs(unzipdir, md):
+    return {h: run_s3(unzipdir, md, h) for h in [1e-3, 1e-4, 1e-5]}
+
+
+@pytest.mark.parametrize("h", [1e-3, 1e-4])
+def test_s3_communication_step_independence(s3_runs, h):
+    ref = s3_runs[1e-5]
+    got = s3_runs[h]
+    d = np.abs(got - ref)
+    for j, n in enumerate(NAMES):
+        i = int(np.argmax(d[:, j]))
+        unit, scale = ("bar", BAR) if n.startswith("P") else ("mm", MM)
+        print(f"h = {h:g} vs 1e-5: max |d{n}| = {d[i, j] / scale:.3g} {unit} at t = {i * 1e-3:.3f} s")
+    for j in range(3):
+        assert d[:, j].max() <= 0.02 * BAR, (NAMES[j], d[:, j].max() / BAR)
+
+
+def test_s3_figures(s3_runs):
+    """S3 loads and relieves like S1: the settled values do not depend on the closure's shape."""
+    out = s3_runs[1e-5]
+    t = np.arange(1501) * 1e-3
+    k = util.key_figures(t, *out.T)
+    print("S3 (1e-5 s steps, sampled at 1 ms):", k.table())
+    assert abs(k.P_ss - 114.6 * BAR) <= 0.005 * 114.6 * BAR
+    assert abs(k.P_open - util.p_open_analytic()) < 0.01 * BAR
+    assert abs(k.P_end - util.p_open_analytic()) < 0.01 * BAR

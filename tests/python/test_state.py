@@ -1,0 +1,165 @@
+"""Tunable yo, independent instances, and FMU state save/restore/serialize (fmpy FMU2Slave)."""
+
+import numpy as np
+
+import util
+from util import BAR, MM
+
+OUT = ["P", "P1", "P2", "x", "vx", "y", "vy", "Q1", "Q2", "Qrv"]
+H = 1e-3
+
+
+def drive_s1(s, k_from, k_to, record=True):
+    """S1 in 1 ms steps from k_from to k_to (step indices), av ramps through input derivatives.
+    Returns the outputs after every step (rows), exactly as read back."""
+    vr_av = s.refs(["av"])
+    vr_out = s.refs(OUT)
+    rows = []
+    for k in range(k_from, k_to):
+        t = k * H
+        av = float(util.av_s1(t))
+        dav = float((util.av_s1(t + H) - util.av_s1(t)) / H)
+        s.fmu.setReal(vr_av, [av])
+        s.fmu.setRealInputDerivatives(vr_av, [1], [dav])
+        s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=H)
+        if record:
+            rows.append(s.fmu.getReal(vr_out))
+    s.t = k_to * H
+    return np.array(rows)
+
+
+def init_s1(s, **params):
+    s.init(av=util.AV_OPEN, Qp=util.QP, Pt=0.0, **params)
+
+
+def test_yo_tuned_during_run_moves_set_pressure(unzipdir, md):
+    """Default inputs (DCV closed, 30 L/min). After settling at yo = 2 mm, yo := 3 mm (tunable,
+    set between steps): P moves to the steady pressure of a fresh run with yo = 3 mm (0.01 bar),
+    about ky * 1 mm / aP0 = 49.5 bar higher (20 % band: flow forces and orifice drops)."""
+    a = util.Slave(unzipdir, md, name="tuned")
+    b = util.Slave(unzipdir, md, name="fresh3mm")
+    try:
+        a.init()
+        for _ in range(300):
+            a.step(H)
+        p_2mm = a.get("P")[0]
+        a.set(yo=3 * MM)
+        for _ in range(300):
+            a.step(H)
+        p_tuned = a.get("P")[0]
+        b.init(yo=3 * MM)
+        for _ in range(300):
+            b.step(H)
+        p_fresh = b.get("P")[0]
+    finally:
+        a.free()
+        b.free()
+    expected = util.KY * 1e-3 / (np.pi * util.DP**2 / 4)
+    print(f"yo 2 mm: {p_2mm / BAR:.4f} bar; tuned to 3 mm: {p_tuned / BAR:.4f} bar; "
+          f"fresh 3 mm: {p_fresh / BAR:.4f} bar; ky*1mm/aP0 = {expected / BAR:.2f} bar")
+    assert abs(p_2mm - 114.6 * BAR) <= 0.005 * 114.6 * BAR
+    assert abs(p_tuned - p_fresh) <= 0.01 * BAR
+    assert 0.8 * expected <= p_tuned - p_2mm <= 1.2 * expected
+
+
+def test_two_instances_with_different_parameters(unzipdir, md):
+    """Two instances in one process, stepped alternately: each reproduces, bit for bit, its own
+    solo run (no shared state); their relief pressures differ as their yo do."""
+    def solo(yo):
+        s = util.Slave(unzipdir, md, name=f"solo{yo}")
+        try:
+            init_s1(s, yo=yo)
+            return drive_s1(s, 0, 300)
+        finally:
+            s.free()
+
+    ref_a, ref_b = solo(2 * MM), solo(3 * MM)
+    a = util.Slave(unzipdir, md, name="A")
+    b = util.Slave(unzipdir, md, name="B")
+    try:
+        init_s1(a, yo=2 * MM)
+        init_s1(b, yo=3 * MM)
+        rows_a, rows_b = [], []
+        for k in range(300):
+            rows_a.append(drive_s1(a, k, k + 1)[0])
+            rows_b.append(drive_s1(b, k, k + 1)[0])
+    finally:
+        a.free()
+        b.free()
+    rows_a, rows_b = np.array(rows_a), np.array(rows_b)
+    print(f"P(0.3): A (yo 2 mm) {rows_a[-1, 0] / BAR:.4f} bar, B (yo 3 mm) {rows_b[-1, 0] / BAR:.4f} bar")
+    assert np.array_equal(rows_a, ref_a)
+    assert np.array_equal(rows_b, ref_b)
+    assert rows_b[-1, 0] - rows_a[-1, 0] > 30 * BAR
+
+
+def test_fmu_state_restore_reproduces_run_bit_for_bit(unzipdir, md):
+    """Save the state in the middle of the closure ramp (t = 0.11 s), run to 0.3 s, restore,
+    run again: identical outputs (==), also after a second save at 0.2 s and restore."""
+    s = util.Slave(unzipdir, md, name="state")
+    try:
+        init_s1(s)
+        drive_s1(s, 0, 110, record=False)
+        st = s.fmu.getFMUstate()
+        first = drive_s1(s, 110, 300)
+        s.fmu.setFMUstate(st)
+        again = drive_s1(s, 110, 300)
+        s.fmu.setFMUstate(st)
+        part = drive_s1(s, 110, 200)
+        st2 = s.fmu.getFMUstate()
+        drive_s1(s, 200, 250, record=False)
+        s.fmu.setFMUstate(st2)
+        rest = drive_s1(s, 200, 300)
+        s.fmu.freeFMUstate(st)
+        s.fmu.freeFMUstate(st2)
+    finally:
+        s.free()
+    assert np.array_equal(first, again), np.max(np.abs(first - again), axis=0)
+    assert np.array_equal(first, np.vstack([part, rest]))
+
+
+def test_serialized_state_into_second_instance(unzipdir, md):
+    """Serialize the state at t = 0.11 s (with a tuned yo = 2.5 mm), deserialize it into a fresh
+    instance with default parameters: that instance continues exactly as the first."""
+    a = util.Slave(unzipdir, md, name="src")
+    b = util.Slave(unzipdir, md, name="dst")
+    try:
+        init_s1(a, yo=2.5 * MM)
+        drive_s1(a, 0, 110, record=False)
+        st = a.fmu.getFMUstate()
+        blob = a.fmu.serializeFMUstate(st)
+        a.fmu.freeFMUstate(st)
+        ref = drive_s1(a, 110, 300)
+
+        init_s1(b)
+        st_b = b.fmu.deSerializeFMUstate(blob)
+        b.fmu.setFMUstate(st_b)
+        b.fmu.freeFMUstate(st_b)
+        assert b.get("yo")[0] == 2.5 * MM
+        got = drive_s1(b, 110, 300)
+    finally:
+        a.free()
+        b.free()
+    print(f"serialized FMU state: {len(blob)} bytes")
+    assert np.array_equal(ref, got), np.max(np.abs(ref - got), axis=0)
+
+
+def test_corrupt_serialized_state_is_an_error(unzipdir, md):
+    from fmpy.fmi1 import FMICallException
+    import pytest
+
+    log = util.LogCapture()
+    a = util.Slave(unzipdir, md, name="corrupt", logger=log, debug_logging=True)
+    try:
+        init_s1(a)
+        st = a.fmu.getFMUstate()
+        blob = bytearray(a.fmu.serializeFMUstate(st))
+        a.fmu.freeFMUstate(st)
+        for bad in [bytes(blob[: len(blob) // 2]), bytes(b"\0" * len(blob)), bytes(blob[:-1])]:
+            with pytest.raises(FMICallException) as e:
+                a.fmu.deSerializeFMUstate(bad)
+            assert e.value.status == 3  # fmi2Error
+    finally:
+        a.free()
+    print(log.text())
+    assert any(s == 3 for s, _, _ in log.messages)

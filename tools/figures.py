@@ -1,0 +1,84 @@
+"""Per-run design figures of an S1 trajectory (MODEL.md section 9), for tools/design_study.py.
+
+The S1 input table and the MODEL.md key figures (peak, 2 % settling time, steady values) come
+from tests/python/util.py (owned by the FMU tests; imported, not copied). This module adds the
+figures of the design study, all SI:
+
+- p_crack   cracking pressure: P when the relief flow through the two stages, Qts + Qtp,
+            first exceeds 1 % of the pump flow after the DCV starts closing (t > 0.1 s)
+            (the definition of the Rust scenario figures, src/scenario/figures.rs).
+- p_rated   P at the rated flow, 30 L/min (S1's Qp), settled: P(0.9 s).
+- override  p_rated - p_crack.
+- overshoot (P_peak - P(0.9)) / P(0.9), P_peak the largest P in (0.1, 0.5) s.
+- t_settle  2 % settling time (util.key_figures): last t in (0.1, 1.0) s with
+            |P - P(0.9)| > 0.02 P(0.9); reported as time after the closure starts, t - 0.1.
+- y_mean, y_std, y_crossings: the poppet lift y in the settled window 0.3-0.9 s: mean,
+            standard deviation, and number of sign changes of dy/dt with a swing above the
+            threshold below.
+- chatter   True if std(y) > CHATTER_REL * |mean(y)| + CHATTER_ABS in that window (the poppet
+            oscillates instead of settling), or if it hits its seat (y < 0) there while open.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+_TESTS = ROOT / "tests" / "python"
+if str(_TESTS) not in sys.path:
+    sys.path.insert(0, str(_TESTS))
+
+import util  # noqa: E402  (tests/python/util.py: S1 input, key_figures)
+
+T_CLOSE = util.T_CLOSE[0]
+WINDOW = (0.3, 0.9)  # settled window for the chatter flag [s]
+CHATTER_REL = 0.01  # std(y) above 1 % of mean(y) ...
+CHATTER_ABS = 1e-8  # ... plus 10 nm (the integrator's noise floor is far below)
+CRACK_FRACTION = 0.01  # of Qp
+
+#: outputs a design-study run records
+OUTPUTS = ["P", "P1", "P2", "x", "y", "Qts", "Qtp"]
+#: the figure columns, in table order
+FIGURES = ["p_crack", "p_rated", "override", "p_peak", "overshoot", "t_settle",
+           "y_mean", "y_std", "y_crossings", "chatter"]
+
+
+def s1_input():
+    """S1 as fmpy input (util.s1_input)."""
+    return util.s1_input()
+
+
+def design_figures(res, qp=util.QP) -> dict:
+    """The design figures of an fmpy S1 result (structured array with time + OUTPUTS)."""
+    t = np.asarray(res["time"], dtype=float)
+    P = np.asarray(res["P"], dtype=float)
+    y = np.asarray(res["y"], dtype=float)
+    kf = util.key_figures(t, P, res["P1"], res["P2"], res["x"], y)
+    relief = np.asarray(res["Qts"]) + np.asarray(res["Qtp"])
+    after = t > T_CLOSE
+    cracked = np.flatnonzero(after & (relief > CRACK_FRACTION * qp))
+    p_crack = float(P[cracked[0]]) if cracked.size else float("nan")
+    w = (t >= WINDOW[0]) & (t <= WINDOW[1])
+    yw = y[w]
+    y_mean, y_std = float(np.mean(yw)), float(np.std(yw))
+    dy = np.diff(yw)
+    # sign changes of dy whose swing exceeds the threshold (ignores round-off wiggles)
+    thr = CHATTER_REL * abs(y_mean) + CHATTER_ABS
+    s = np.sign(dy[np.abs(dy) > 0])
+    crossings = int(np.count_nonzero(np.diff(s) != 0)) if (yw.max() - yw.min()) > thr else 0
+    chatter = bool(y_std > thr or (y_mean > CHATTER_ABS and yw.min() < 0.0))
+    return dict(
+        p_crack=p_crack,
+        p_rated=kf.P_ss,
+        override=kf.P_ss - p_crack,
+        p_peak=kf.P_peak,
+        overshoot=(kf.P_peak - kf.P_ss) / kf.P_ss,
+        t_settle=kf.t_settle - T_CLOSE,
+        y_mean=y_mean,
+        y_std=y_std,
+        y_crossings=crossings,
+        chatter=chatter,
+    )
