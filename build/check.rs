@@ -694,16 +694,59 @@ pub fn check(
                 ));
             } else {
                 states.insert(s);
-                let expected = format!("der({})", vars[s - 1].name);
+                let state = &vars[s - 1];
+                let expected = format!("der({})", state.name);
                 if v.name != expected {
                     c.bad(format!(
                         "`{}` is the derivative of `{}`: name it `{expected}`",
+                        v.name, state.name
+                    ));
+                }
+                // The reserved layout: der(state) at 300 + the state's value reference.
+                if state.vr < 100 && v.vr != 300 + state.vr {
+                    c.bad(format!(
+                        "`{}`: valueReference {} should be {} (300 + that of `{}`, the layout)",
                         v.name,
-                        vars[s - 1].name
+                        v.vr,
+                        300 + state.vr,
+                        state.name
+                    ));
+                }
+                // Unit: the state's per second.
+                let per_second = state.unit.as_deref().map(|u| match u {
+                    "m/s" => "m/s2".to_owned(),
+                    u => format!("{u}/s"),
+                });
+                if v.unit != per_second {
+                    c.bad(format!(
+                        "`{}`: unit {:?} should be {per_second:?} (the unit of `{}` per second)",
+                        v.name, v.unit, state.name
+                    ));
+                }
+                // Model Exchange integrators scale their error control by it.
+                if state.nominal.is_none() {
+                    c.bad(format!(
+                        "state `{}` has no nominal (fmi2GetNominalsOfContinuousStates returns it)",
+                        state.name
                     ));
                 }
             }
         }
+    }
+
+    if states.is_empty() != md.model_exchange.is_none() {
+        c.bad(
+            "a <ModelExchange> element needs the state derivatives (derivative=\"...\"), and they need it"
+                .into(),
+        );
+    }
+    if md.model_exchange.is_some() && states.len() != STATES.len() {
+        c.bad(format!(
+            "Model Exchange: {} state derivatives declared, the model has {} states ({})",
+            states.len(),
+            STATES.len(),
+            STATES.join(" ")
+        ));
     }
 
     // Names against MODEL.md and the code.

@@ -27,6 +27,15 @@
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
 
+  <ModelExchange
+    modelIdentifier="pilot_valve"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>
   <CoSimulation
     modelIdentifier="pilot_valve"
     needsExecutionTool="false"
@@ -38,7 +47,7 @@
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
+    providesDirectionalDerivative="true"/>
 
   <UnitDefinitions>
     <Unit name="1">
@@ -62,6 +71,13 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+      <DisplayUnit name="bar/s" factor="1e-5"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
@@ -156,37 +172,37 @@
     <!-- index 1 -->
     <ScalarVariable name="P" valueReference="0" causality="output" variability="continuous" initial="calculated"
       description="Inlet cavity pressure (gauge), state, continuity (1)">
-      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" nominal="1e7"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="P1" valueReference="1" causality="output" variability="continuous" initial="calculated"
       description="First cavity pressure (above the main piston), state, continuity (15)">
-      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" nominal="1e7"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="P2" valueReference="2" causality="output" variability="continuous" initial="calculated"
       description="Second cavity pressure (pilot chamber), state, continuity (17)">
-      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" nominal="1e7"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="x" valueReference="3" causality="output" variability="continuous" initial="calculated"
       description="Main piston lift (0 on the seat), state, motion (7)">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm" nominal="1e-4"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="vx" valueReference="4" causality="output" variability="continuous" initial="calculated"
       description="Main piston velocity dx/dt, state, motion (7)">
-      <Real declaredType="Velocity" unit="m/s"/>
+      <Real declaredType="Velocity" unit="m/s" nominal="1e-2"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="y" valueReference="5" causality="output" variability="continuous" initial="calculated"
       description="Pilot poppet lift (0 on the seat), state, motion (19)">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm" nominal="1e-4"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="vy" valueReference="6" causality="output" variability="continuous" initial="calculated"
       description="Pilot poppet velocity dy/dt, state, motion (19)">
-      <Real declaredType="Velocity" unit="m/s"/>
+      <Real declaredType="Velocity" unit="m/s" nominal="1e-2"/>
     </ScalarVariable>
 
     <!-- Flow outputs (MODEL.md section 3). -->
@@ -447,32 +463,83 @@
       description="Start at the equilibrium for the inputs at the start time (all derivatives zero) instead of the rest state P = P1 = P2 = Pt, x = y = vx = vy = 0 (MODEL.md section 8)">
       <Boolean start="false"/>
     </ScalarVariable>
+    <!-- State derivatives (Model Exchange), in the order of the state vector: the continuous
+         states of ModelStructure/Derivatives are P P1 P2 x vx y vy (indices 1-7). -->
+    <!-- index 58 -->
+    <ScalarVariable name="der(P)" valueReference="300" causality="local" variability="continuous" initial="calculated"
+      description="Time derivative of the state P, continuity (1)">
+      <Real unit="Pa/s" displayUnit="bar/s" derivative="1"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="der(P1)" valueReference="301" causality="local" variability="continuous" initial="calculated"
+      description="Time derivative of the state P1, continuity (15)">
+      <Real unit="Pa/s" displayUnit="bar/s" derivative="2"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="der(P2)" valueReference="302" causality="local" variability="continuous" initial="calculated"
+      description="Time derivative of the state P2, continuity (17)">
+      <Real unit="Pa/s" displayUnit="bar/s" derivative="3"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="der(x)" valueReference="303" causality="local" variability="continuous" initial="calculated"
+      description="Time derivative of the state x, dx/dt = vx">
+      <Real unit="m/s" derivative="4"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="der(vx)" valueReference="304" causality="local" variability="continuous" initial="calculated"
+      description="Time derivative of the state vx, motion (7)">
+      <Real unit="m/s2" derivative="5"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="der(y)" valueReference="305" causality="local" variability="continuous" initial="calculated"
+      description="Time derivative of the state y, dy/dt = vy">
+      <Real unit="m/s" derivative="6"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="der(vy)" valueReference="306" causality="local" variability="continuous" initial="calculated"
+      description="Time derivative of the state vy, motion (19)">
+      <Real unit="m/s2" derivative="7"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
-    <!-- Direct feedthrough in Co-Simulation (knowns: the inputs 15 av, 16 Qp, 17 Pt): the
-         states have none; Q1 and Q2 are functions of the states alone; the flows to tank
-         depend on Pt through P - Pt or P2 - Pt, Qv also on av. Ql = kl (P - Pt) is linear in
-         Pt with the fixed factor -kl. Qp enters only the derivative of P (1).
-         Model Exchange (issue 5) adds the states to these lists (Q1 on P and P1, ...). -->
+    <!-- Knowns of Outputs and Derivatives (FMI 2.0 section 2.2.8): the continuous states
+         (indices 1-7: P P1 P2 x vx y vy) and the inputs (15 av, 16 Qp, 17 Pt). The lists are
+         the structural nonzeros of the exact Jacobians model::jacobian and
+         model::output_jacobian (checked by src/fmu/tests.rs at states in every regime:
+         seated, open, on the stroke stops, laminar and turbulent orifices). A state output
+         is its state (factor 1: constant); Q1 and Q2 depend on two pressures; the flows to
+         tank on Pt through P - Pt or P2 - Pt, Qv also on av. Ql = kl (P - Pt) is linear
+         with the fixed factors kl and -kl. In Co-Simulation only the input columns are
+         direct feedthrough (the states are internal). -->
     <Outputs>
-      <Unknown index="1" dependencies=""/>
-      <Unknown index="2" dependencies=""/>
-      <Unknown index="3" dependencies=""/>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies="15 17" dependenciesKind="dependent dependent"/>
-      <Unknown index="11" dependencies="17" dependenciesKind="dependent"/>
-      <Unknown index="12" dependencies="17" dependenciesKind="dependent"/>
-      <Unknown index="13" dependencies="17" dependenciesKind="fixed"/>
-      <Unknown index="14" dependencies="17" dependenciesKind="dependent"/>
+      <Unknown index="1" dependencies="1" dependenciesKind="constant"/>
+      <Unknown index="2" dependencies="2" dependenciesKind="constant"/>
+      <Unknown index="3" dependencies="3" dependenciesKind="constant"/>
+      <Unknown index="4" dependencies="4" dependenciesKind="constant"/>
+      <Unknown index="5" dependencies="5" dependenciesKind="constant"/>
+      <Unknown index="6" dependencies="6" dependenciesKind="constant"/>
+      <Unknown index="7" dependencies="7" dependenciesKind="constant"/>
+      <Unknown index="8" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="9" dependencies="2 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="10" dependencies="1 15 17" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="11" dependencies="1 4 17" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="12" dependencies="3 6 17" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="13" dependencies="1 17" dependenciesKind="fixed fixed"/>
+      <Unknown index="14" dependencies="1 3 4 6 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </Outputs>
-    <!-- The initial values of the outputs depend on every known (the rest state on Pt;
-         with steady_init on all inputs and parameters): no dependencies attribute. -->
+    <!-- dx/dt = vx and dy/dt = vy: factor 1 (constant). -->
+    <Derivatives>
+      <Unknown index="58" dependencies="1 2 4 5 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="2 3 6 7 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="5" dependenciesKind="constant"/>
+      <Unknown index="62" dependencies="1 2 4 5 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="7" dependenciesKind="constant"/>
+      <Unknown index="64" dependencies="3 6 7 17" dependenciesKind="dependent dependent dependent dependent"/>
+    </Derivatives>
+    <!-- The initial values of the outputs and derivatives depend on every known (the rest
+         state on Pt; with steady_init on all inputs and parameters): no dependencies attribute. -->
     <InitialUnknowns>
       <Unknown index="1"/>
       <Unknown index="2"/>
@@ -488,6 +555,13 @@
       <Unknown index="12"/>
       <Unknown index="13"/>
       <Unknown index="14"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -11,6 +11,12 @@ use serde::{Deserialize, Serialize};
 /// `rtol * NOMINAL` (0.1 Pa, 0.1 nm, 10 nm/s at rtol 1e-6).
 pub const NOMINAL: [f64; N_STATES] = [1e5, 1e5, 1e5, 1e-4, 1e-2, 1e-4, 1e-2];
 
+/// Tightest relative tolerance the integrator is given [1]. Below ~3e-10 the error
+/// estimate of Rodas4 on this stiff system (contact stops kc = 1e8 N/m, B / V ~ 1e13
+/// Pa/m^3) is dominated by rounding and the step size collapses (measured: S1 fails at
+/// rtol 3e-10, runs at 1e-9); tighter requests are raised to this floor.
+pub const MIN_RTOL: f64 = 1e-9;
+
 /// Relative size of an input change below which it is not treated as a jump.
 const JUMP_TOL: f64 = 1e-12;
 
@@ -89,13 +95,15 @@ fn options(rtol: f64) -> Result<SolverOptions<N_STATES>, SolverError> {
     if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) {
         return Err(SolverError::InvalidInput(format!("tolerance {rtol} must be in (0, 1)")));
     }
+    let rtol = rtol.max(MIN_RTOL);
     let mut opts = SolverOptions::new(SVector::from(NOMINAL) * rtol);
     opts.rtol = rtol;
     Ok(opts)
 }
 
 impl ValveSim {
-    /// A valve at the rest state (MODEL.md section 8) at `t0` with tolerance `rtol`.
+    /// A valve at the rest state (MODEL.md section 8) at `t0` with tolerance `rtol`
+    /// (raised to [`MIN_RTOL`] if tighter).
     pub fn new(params: Params, inputs: Inputs, t0: f64, rtol: f64) -> Result<Self, SolverError> {
         Self::with_state(params, inputs, t0, model::rest_state(&inputs), rtol)
     }

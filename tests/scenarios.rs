@@ -86,7 +86,9 @@ fn steady_init_equals_the_end_of_a_long_run() {
 
 fn s2(yo: f64) -> scenario::S2Figures {
     let p = Params::from_named(&[("yo", yo)]).expect("yo valid");
-    let spec = RunSpec { dt: 1e-3, t_end: scenario::S2_END, mode: InputMode::Ramp, rtol: 1e-6 };
+    // 0.1 ms samples: P rises at ~2600 bar/s when the pilot cracks, so 1 ms would blur
+    // the cracking point by ~2.6 bar.
+    let spec = RunSpec { dt: 1e-4, t_end: scenario::S2_END, mode: InputMode::Ramp, rtol: 1e-6 };
     scenario::s2_figures(&scenario::simulate(&p, scenario::s2_inputs, &spec).expect("S2 runs"))
 }
 
@@ -107,6 +109,18 @@ fn s2_cracking_pressure_rises_with_yo_and_friction_gives_hysteresis() {
     for w in figs.windows(2) {
         assert!(w[1].1.p_crack > w[0].1.p_crack, "cracking pressure must rise with yo: {figs:?}");
     }
+    // The pilot lifts when (P2 - Pt) aP0 = ky yo (MODEL.md 7 at y = 0); with almost no flow
+    // yet, P ~ P2 there: the cracking pressure is the pilot's static balance, plus a lag:
+    // with the DCV closed the cavity pressurises at ~2600 bar/s when the pilot cracks
+    // (B Qp / V at t ~ 0.04 s), and the poppet (time constant cy / ky ~ 0.6 ms, and the
+    // orifices filling V1, V2) trails the static balance by a few bar. We allow 0 to 3 bar.
+    let v = *Params::default().values();
+    let ap0 = std::f64::consts::PI * v.dp * v.dp / 4.0;
+    for (yo, f) in &figs {
+        let lag = f.p_crack - v.ky * yo / ap0;
+        println!("yo = {yo}: cracking {:.2} bar = static pilot balance + {:.2} bar", f.p_crack * 1e-5, lag * 1e-5);
+        assert!((0.0..=3e5).contains(&lag), "cracking pressure {} Pa vs pilot balance {} Pa", f.p_crack, v.ky * yo / ap0);
+    }
     // Nearly linear: equal steps of yo give equal steps of cracking pressure within 15 %.
     let steps: Vec<f64> = figs.windows(2).map(|w| w[1].1.p_crack - w[0].1.p_crack).collect();
     let mean = steps.iter().sum::<f64>() / steps.len() as f64;
@@ -121,7 +135,6 @@ fn s2_cracking_pressure_rises_with_yo_and_friction_gives_hysteresis() {
     // differs by more (about 4x here), because the extra (P - P1) drives more pilot flow
     // through both damping orifices and the pilot; so for P we check that the
     // hysteresis comes from friction: it vanishes with fc = 0 and doubles with 2 fc.
-    let v = *Params::default().values();
     let as_ = std::f64::consts::PI * v.Ds * v.Ds / 4.0;
     for (yo, f) in &figs {
         let band = 2.0 * (v.Fpr + v.fc * 0.5 * (f.p1_half_rising + f.p1_half_falling)) / as_;

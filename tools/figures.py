@@ -4,9 +4,12 @@ The S1 input table and the MODEL.md key figures (peak, 2 % settling time, steady
 from tests/python/util.py (owned by the FMU tests; imported, not copied). This module adds the
 figures of the design study, all SI:
 
-- p_crack   cracking pressure: P when the relief flow through the two stages, Qts + Qtp,
-            first exceeds 1 % of the pump flow after the DCV starts closing (t > 0.1 s)
-            (the definition of the Rust scenario figures, src/scenario/figures.rs).
+- p_crack   cracking pressure: P when the pilot poppet first lifts off its seat, y > Y_CRACK
+            (1 um, 0.1 % of ymax), after the DCV starts closing (t > 0.1 s). The pilot sets
+            the pressure of a pilot operated valve; the main stage's flow Qts is no good
+            marker in S1's fast loading, where the flow into V1 through orifice 1 lifts the
+            main piston transiently (As (P - P1) > kx xoo at only 1.6 bar) at ~50.6 bar
+            whatever yo (measured).
 - p_rated   P at the rated flow, 30 L/min (S1's Qp), settled: P(0.9 s).
 - override  p_rated - p_crack.
 - overshoot (P_peak - P(0.9)) / P(0.9), P_peak the largest P in (0.1, 0.5) s.
@@ -33,11 +36,14 @@ if str(_TESTS) not in sys.path:
 
 import util  # noqa: E402  (tests/python/util.py: S1 input, key_figures)
 
+if hasattr(util, "fix_fmpy_input_derivatives"):
+    util.fix_fmpy_input_derivatives()  # fmpy 0.3.32's input-derivative buffer (see util.py)
+
 T_CLOSE = util.T_CLOSE[0]
 WINDOW = (0.3, 0.9)  # settled window for the chatter flag [s]
 CHATTER_REL = 0.01  # std(y) above 1 % of mean(y) ...
 CHATTER_ABS = 1e-8  # ... plus 10 nm (the integrator's noise floor is far below)
-CRACK_FRACTION = 0.01  # of Qp
+Y_CRACK = 1e-6  # pilot lift marking the cracking point [m]
 
 #: outputs a design-study run records
 OUTPUTS = ["P", "P1", "P2", "x", "y", "Qts", "Qtp"]
@@ -57,9 +63,8 @@ def design_figures(res, qp=util.QP) -> dict:
     P = np.asarray(res["P"], dtype=float)
     y = np.asarray(res["y"], dtype=float)
     kf = util.key_figures(t, P, res["P1"], res["P2"], res["x"], y)
-    relief = np.asarray(res["Qts"]) + np.asarray(res["Qtp"])
     after = t > T_CLOSE
-    cracked = np.flatnonzero(after & (relief > CRACK_FRACTION * qp))
+    cracked = np.flatnonzero(after & (y > Y_CRACK))
     p_crack = float(P[cracked[0]]) if cracked.size else float("nan")
     w = (t >= WINDOW[0]) & (t <= WINDOW[1])
     yw = y[w]

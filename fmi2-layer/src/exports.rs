@@ -152,51 +152,53 @@ macro_rules! __fmi2_functions {
                 }
             }
 
-            // Model Exchange (not supported until issue 5).
+            // Model Exchange
             $(#[$attr])* pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::model_exchange::<M>(c, Call::EnterEventMode) }
+                unsafe { ffi::enter_event_mode::<M>(c) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2NewDiscreteStates(
-                c: fmi2Component, _eventInfo: *mut fmi2EventInfo,
+                c: fmi2Component, eventInfo: *mut fmi2EventInfo,
             ) -> fmi2Status {
-                unsafe { ffi::model_exchange::<M>(c, Call::NewDiscreteStates) }
+                unsafe { ffi::new_discrete_states::<M>(c, eventInfo) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::model_exchange::<M>(c, Call::EnterContinuousTimeMode) }
+                unsafe { ffi::enter_continuous_time_mode::<M>(c) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
-                c: fmi2Component, _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
-                _enterEventMode: *mut fmi2Boolean, _terminateSimulation: *mut fmi2Boolean,
+                c: fmi2Component, noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+                enterEventMode: *mut fmi2Boolean, terminateSimulation: *mut fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { ffi::model_exchange::<M>(c, Call::CompletedIntegratorStep) }
+                unsafe {
+                    ffi::completed_integrator_step::<M>(c, noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation)
+                }
             }
-            $(#[$attr])* pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _time: fmi2Real) -> fmi2Status {
-                unsafe { ffi::model_exchange::<M>(c, Call::SetTime) }
+            $(#[$attr])* pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+                unsafe { ffi::set_time::<M>(c, time) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetContinuousStates(
-                c: fmi2Component, _x: *const fmi2Real, _nx: usize,
+                c: fmi2Component, x: *const fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::model_exchange::<M>(c, Call::SetContinuousStates) }
+                unsafe { ffi::set_continuous_states::<M>(c, x, nx) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetDerivatives(
-                c: fmi2Component, _derivatives: *mut fmi2Real, _nx: usize,
+                c: fmi2Component, derivatives: *mut fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::model_exchange::<M>(c, Call::GetDerivatives) }
+                unsafe { ffi::get_derivatives::<M>(c, derivatives, nx) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetEventIndicators(
-                c: fmi2Component, _eventIndicators: *mut fmi2Real, _ni: usize,
+                c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize,
             ) -> fmi2Status {
-                unsafe { ffi::model_exchange::<M>(c, Call::GetEventIndicators) }
+                unsafe { ffi::get_event_indicators::<M>(c, eventIndicators, ni) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetContinuousStates(
-                c: fmi2Component, _x: *mut fmi2Real, _nx: usize,
+                c: fmi2Component, x: *mut fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::model_exchange::<M>(c, Call::GetContinuousStates) }
+                unsafe { ffi::get_continuous_states::<M>(c, x, nx) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-                c: fmi2Component, _x_nominal: *mut fmi2Real, _nx: usize,
+                c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::model_exchange::<M>(c, Call::GetNominalsOfContinuousStates) }
+                unsafe { ffi::get_nominals_of_continuous_states::<M>(c, x_nominal, nx) }
             }
 
             // Co-Simulation

@@ -562,12 +562,124 @@ status_getter!(
 
 // ----------------------------------------------------------- model exchange
 
-/// Every Model Exchange function until issue 5: "not supported: Model
-/// Exchange", fmi2Error (its arguments are not read).
-pub unsafe fn model_exchange<M: Fmi2Model>(c: fmi2Component, call: Call) -> fmi2Status {
+pub unsafe extern "C" fn enter_event_mode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        with::<M>(c, call, format_args!(""), |i| {
-            i.model_exchange_unsupported()
+        with::<M>(c, Call::EnterEventMode, format_args!(""), |i| {
+            i.enter_event_mode()
         })
+    }
+}
+
+pub unsafe extern "C" fn new_discrete_states<M: Fmi2Model>(
+    c: fmi2Component,
+    event_info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::NewDiscreteStates, format_args!(""), |i| {
+            let info = out_ref(event_info, "eventInfo")?;
+            i.new_discrete_states(info)
+        })
+    }
+}
+
+pub unsafe extern "C" fn enter_continuous_time_mode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::EnterContinuousTimeMode, format_args!(""), |i| {
+            i.enter_continuous_time_mode()
+        })
+    }
+}
+
+/// `noSetFMUStatePriorToCurrentPoint` is ignored (states are always kept).
+pub unsafe extern "C" fn completed_integrator_step<M: Fmi2Model>(
+    c: fmi2Component,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::CompletedIntegratorStep, format_args!(""), |i| {
+            let ev = out_ref(enter_event_mode, "enterEventMode")?;
+            let term = out_ref(terminate_simulation, "terminateSimulation")?;
+            i.completed_integrator_step(ev, term)
+        })
+    }
+}
+
+pub unsafe extern "C" fn set_time<M: Fmi2Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::SetTime, format_args!("time={time}"), |i| {
+            i.set_time(time)
+        })
+    }
+}
+
+pub unsafe extern "C" fn set_continuous_states<M: Fmi2Model>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::SetContinuousStates, format_args!("nx={nx}"), |i| {
+            let x = input(x, nx, "x")?;
+            i.set_continuous_states(x)
+        })
+    }
+}
+
+pub unsafe extern "C" fn get_derivatives<M: Fmi2Model>(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::GetDerivatives, format_args!("nx={nx}"), |i| {
+            let dx = output(derivatives, nx, "derivatives")?;
+            i.get_derivatives(dx)
+        })
+    }
+}
+
+pub unsafe extern "C" fn get_event_indicators<M: Fmi2Model>(
+    c: fmi2Component,
+    event_indicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::GetEventIndicators, format_args!("ni={ni}"), |i| {
+            let ind = output(event_indicators, ni, "eventIndicators")?;
+            i.get_event_indicators(ind)
+        })
+    }
+}
+
+pub unsafe extern "C" fn get_continuous_states<M: Fmi2Model>(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::GetContinuousStates, format_args!("nx={nx}"), |i| {
+            let x = output(x, nx, "x")?;
+            i.get_continuous_states(x)
+        })
+    }
+}
+
+pub unsafe extern "C" fn get_nominals_of_continuous_states<M: Fmi2Model>(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(
+            c,
+            Call::GetNominalsOfContinuousStates,
+            format_args!("nx={nx}"),
+            |i| {
+                let n = output(x_nominal, nx, "x_nominal")?;
+                i.get_nominals_of_continuous_states(n)
+            },
+        )
     }
 }

@@ -180,11 +180,7 @@ impl<M: Fmi2Model> Instance<M> {
         }
         let kind = match fmu_type {
             fmi2Type::fmi2CoSimulation => FmuKind::CoSimulation,
-            fmi2Type::fmi2ModelExchange => {
-                return fail(
-                    "not supported: Model Exchange (this FMU implements Co-Simulation only)".into(),
-                )
-            }
+            fmi2Type::fmi2ModelExchange => FmuKind::ModelExchange,
             other => {
                 return fail(format!(
                     "invalid fmuType {} (0 = ModelExchange, 1 = CoSimulation)",
@@ -203,12 +199,16 @@ impl<M: Fmi2Model> Instance<M> {
             }
             Some(_) => {}
         }
+        let model = match Self::fresh_model(kind) {
+            Ok(m) => m,
+            Err(e) => return fail(e.message),
+        };
         let inst = Box::new(Self {
             magic: Self::MAGIC,
             state: ModelState::Instantiated,
             kind,
             log,
-            model: M::new(),
+            model,
             stop_time: None,
             fmu_states: Registry::default(),
             strings: Vec::new(),
@@ -228,6 +228,21 @@ impl<M: Fmi2Model> Instance<M> {
             ),
         );
         Some(inst)
+    }
+
+    /// A model at its start values for an instance of type `kind`.
+    fn fresh_model(kind: FmuKind) -> Result<M, ModelError> {
+        let mut m = M::new();
+        if kind == FmuKind::ModelExchange {
+            m.enter_model_exchange()?;
+        }
+        Ok(m)
+    }
+
+    /// The FMU type of this instance.
+    #[must_use]
+    pub fn kind(&self) -> FmuKind {
+        self.kind
     }
 
     /// Is this a live instance of this layer? (`magic` of a pointer from C.)
@@ -425,7 +440,8 @@ impl<M: Fmi2Model> Instance<M> {
 
     /// Back to the start values (FMU states stay valid and owned).
     pub fn reset(&mut self) -> CallResult {
-        self.model = M::new();
+        self.model =
+            Self::fresh_model(self.kind).map_err(|e| Failure::model(e, false, format_args!("")))?;
         self.stop_time = None;
         self.strings.clear();
         self.transition(ModelState::Instantiated);
@@ -628,6 +644,22 @@ impl<M: Fmi2Model> Instance<M> {
                 matches!(s.state, ModelState::StepComplete | ModelState::StepFailed)
             }
         };
+        let me = self.kind == FmuKind::ModelExchange;
+        if s.model.is_model_exchange().is_some_and(|m| m != me) {
+            return Err(Failure::error(format!(
+                "serialized state is of a {} instance, this instance is {}",
+                if me {
+                    "Co-Simulation"
+                } else {
+                    "Model Exchange"
+                },
+                if me {
+                    "Model Exchange"
+                } else {
+                    "Co-Simulation"
+                },
+            )));
+        }
         if foreign {
             return Err(Failure::error(format!(
                 "serialized state is in state {}, impossible for this instance's FMU type",
@@ -807,10 +839,114 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     // -------------------------------------------------------- model exchange
+    //
+    // The calling sequence of FMI 2.0.4 section 3.2.3 (the legal states are
+    // in `state::Call::legal_states`): fmi2ExitInitializationMode -> EventMode;
+    // fmi2NewDiscreteStates stays in EventMode; fmi2EnterContinuousTimeMode
+    // -> ContinuousTimeMode; fmi2EnterEventMode -> EventMode;
+    // fmi2CompletedIntegratorStep stays in ContinuousTimeMode. The models
+    // behind this layer have no events (no event indicators, no time events):
+    // the event iteration ends at once and the integrator is never stopped.
 
-    /// The Model Exchange functions until issue 5 (reached only for an ME
-    /// instance, which fmi2Instantiate does not create yet).
-    pub fn model_exchange_unsupported(&mut self) -> CallResult {
-        Err(Failure::error("not supported: Model Exchange"))
+    fn check_nx(&self, what: &str, nx: usize) -> CallResult<()> {
+        let n = self.model.n_states();
+        if nx == n {
+            Ok(())
+        } else {
+            Err(Failure::error(format!(
+                "{what} = {nx}, but the model has {n} continuous states"
+            )))
+        }
+    }
+
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        self.transition(ModelState::EventMode);
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// No discrete states, no events: the event iteration is complete.
+    pub fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> CallResult {
+        *info = fmi2EventInfo {
+            newDiscreteStatesNeeded: fmi2False,
+            terminateSimulation: fmi2False,
+            nominalsOfContinuousStatesChanged: fmi2False,
+            valuesOfContinuousStatesChanged: fmi2False,
+            nextEventTimeDefined: fmi2False,
+            nextEventTime: 0.0,
+        };
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.transition(ModelState::ContinuousTimeMode);
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Never asks for an event or to terminate (no step events).
+    pub fn completed_integrator_step(
+        &mut self,
+        enter_event_mode: &mut fmi2Boolean,
+        terminate_simulation: &mut fmi2Boolean,
+    ) -> CallResult {
+        *enter_event_mode = fmi2False;
+        *terminate_simulation = fmi2False;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn set_time(&mut self, t: f64) -> CallResult {
+        if !t.is_finite() {
+            return Err(Failure::error(format!("time = {t} is not finite")));
+        }
+        self.atomically(|m| {
+            m.set_time(t)
+                .map_err(|e| Failure::model(e, false, format_args!("")))
+        })?;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Atomic: a rejected state vector (e.g. a NaN) leaves the states unchanged.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        self.check_nx("nx", x.len())?;
+        self.atomically(|m| {
+            m.set_states(x)
+                .map_err(|e| Failure::model(e, false, format_args!("")))
+        })?;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn get_derivatives(&self, dx: &mut [f64]) -> CallResult {
+        self.check_nx("nx", dx.len())?;
+        self.model
+            .derivatives(dx)
+            .map_err(|e| Failure::model(e, false, format_args!("")))?;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// The models behind this layer have no event indicators: `ni` must be 0.
+    pub fn get_event_indicators(&self, indicators: &[f64]) -> CallResult {
+        if indicators.is_empty() {
+            Ok(fmi2Status::fmi2OK)
+        } else {
+            Err(Failure::error(format!(
+                "ni = {}, but the model has 0 event indicators (numberOfEventIndicators=\"0\")",
+                indicators.len()
+            )))
+        }
+    }
+
+    pub fn get_continuous_states(&self, x: &mut [f64]) -> CallResult {
+        self.check_nx("nx", x.len())?;
+        self.model
+            .get_states(x)
+            .map_err(|e| Failure::model(e, false, format_args!("")))?;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn get_nominals_of_continuous_states(&self, nominal: &mut [f64]) -> CallResult {
+        self.check_nx("nx", nominal.len())?;
+        self.model
+            .nominals(nominal)
+            .map_err(|e| Failure::model(e, false, format_args!("")))?;
+        Ok(fmi2Status::fmi2OK)
     }
 }

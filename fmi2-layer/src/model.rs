@@ -37,12 +37,18 @@ impl ModelError {
     /// An fmi2Error with a message.
     #[must_use]
     pub fn error(message: impl Into<String>) -> Self {
-        Self { severity: Severity::Error, message: message.into() }
+        Self {
+            severity: Severity::Error,
+            message: message.into(),
+        }
     }
     /// An fmi2Discard with a message.
     #[must_use]
     pub fn discard(message: impl Into<String>) -> Self {
-        Self { severity: Severity::Discard, message: message.into() }
+        Self {
+            severity: Severity::Discard,
+            message: message.into(),
+        }
     }
 }
 
@@ -76,12 +82,27 @@ pub trait Fmi2Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     fn get_real(&self, vr: ValueReference) -> Result<f64, ModelError>;
     fn set_real(&mut self, vr: ValueReference, value: f64, phase: Phase) -> Result<(), ModelError>;
     fn get_integer(&self, vr: ValueReference) -> Result<i32, ModelError>;
-    fn set_integer(&mut self, vr: ValueReference, value: i32, phase: Phase) -> Result<(), ModelError>;
+    fn set_integer(
+        &mut self,
+        vr: ValueReference,
+        value: i32,
+        phase: Phase,
+    ) -> Result<(), ModelError>;
     fn get_boolean(&self, vr: ValueReference) -> Result<bool, ModelError>;
-    fn set_boolean(&mut self, vr: ValueReference, value: bool, phase: Phase) -> Result<(), ModelError>;
+    fn set_boolean(
+        &mut self,
+        vr: ValueReference,
+        value: bool,
+        phase: Phase,
+    ) -> Result<(), ModelError>;
     /// String variables (the valve has none: every vr is an error).
     fn get_string(&self, vr: ValueReference) -> Result<&str, ModelError>;
-    fn set_string(&mut self, vr: ValueReference, value: &str, phase: Phase) -> Result<(), ModelError>;
+    fn set_string(
+        &mut self,
+        vr: ValueReference,
+        value: &str,
+        phase: Phase,
+    ) -> Result<(), ModelError>;
 
     /// fmi2SetRealInputDerivatives: `order` 1 supported (canInterpolateInputs).
     fn set_real_input_derivative(
@@ -91,7 +112,8 @@ pub trait Fmi2Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         value: f64,
     ) -> Result<(), ModelError>;
     /// fmi2GetRealOutputDerivatives (maxOutputDerivativeOrder, 0 if unsupported → error).
-    fn get_real_output_derivative(&self, vr: ValueReference, order: i32) -> Result<f64, ModelError>;
+    fn get_real_output_derivative(&self, vr: ValueReference, order: i32)
+        -> Result<f64, ModelError>;
 
     /// Current model time [s].
     fn time(&self) -> f64;
@@ -112,7 +134,57 @@ pub trait Fmi2Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         dv_unknown: &mut [f64],
     ) -> Result<(), ModelError> {
         let _ = (unknowns, knowns, dv_known, dv_unknown);
-        Err(ModelError::error("not supported by this model (providesDirectionalDerivative=\"false\")"))
+        Err(ModelError::error(
+            "not supported by this model (providesDirectionalDerivative=\"false\")",
+        ))
+    }
+
+    // ------------------------------------------------------ Model Exchange
+    // Defaults: not supported (a Co-Simulation-only model compiles unchanged;
+    // fmi2Instantiate of a Model Exchange instance then fails).
+
+    /// fmi2Instantiate with fmuType fmi2ModelExchange: switch the new model
+    /// (fresh from [`Fmi2Model::new`], also after fmi2Reset) to Model Exchange.
+    fn enter_model_exchange(&mut self) -> Result<(), ModelError> {
+        Err(ModelError::error(
+            "not supported: Model Exchange (this FMU implements Co-Simulation only)",
+        ))
+    }
+    /// Number of continuous states (the `nx` of the ME functions).
+    fn n_states(&self) -> usize {
+        0
+    }
+    /// fmi2GetContinuousStates (`x.len() == n_states()`, checked by the layer).
+    fn get_states(&self, x: &mut [f64]) -> Result<(), ModelError> {
+        let _ = x;
+        Err(ModelError::error("not supported: Model Exchange"))
+    }
+    /// fmi2SetContinuousStates (`x.len() == n_states()`). On error nothing changes.
+    fn set_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        let _ = x;
+        Err(ModelError::error("not supported: Model Exchange"))
+    }
+    /// fmi2SetTime (the layer has checked that `t` is finite).
+    fn set_time(&mut self, t: f64) -> Result<(), ModelError> {
+        let _ = t;
+        Err(ModelError::error("not supported: Model Exchange"))
+    }
+    /// fmi2GetDerivatives: `dx/dt` at the current time, states and inputs.
+    fn derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
+        let _ = dx;
+        Err(ModelError::error("not supported: Model Exchange"))
+    }
+    /// fmi2GetNominalsOfContinuousStates.
+    fn nominals(&self, nominal: &mut [f64]) -> Result<(), ModelError> {
+        let _ = nominal;
+        Err(ModelError::error("not supported: Model Exchange"))
+    }
+
+    /// Whether this model was switched to Model Exchange by
+    /// [`Fmi2Model::enter_model_exchange`] (`None`: the model does not say).
+    /// fmi2DeSerializeFMUstate refuses a state of the other FMU type.
+    fn is_model_exchange(&self) -> Option<bool> {
+        None
     }
 
     /// Check a model restored by fmi2DeSerializeFMUstate (the bytes passed the

@@ -2,9 +2,9 @@
 //! (FMI 2.0.4, Co-Simulation section 4.2.4 and Model Exchange section 3.2.3)
 //! and, for every `fmi2*` function, the set of states in which calling it is
 //! legal. The table follows the standard's tables (as also encoded by the
-//! Modelica Association's Reference FMUs, `fmi2Functions.c`); adding the
-//! Model Exchange behaviour (issue 5) only needs the transitions, the legal
-//! sets of the ME functions are already here.
+//! Modelica Association's Reference FMUs, `fmi2Functions.c`); the
+//! transitions of Model Exchange are made by `instance` (issue 5); the legal
+//! sets of both interfaces are here.
 
 use serde::{Deserialize, Serialize};
 
@@ -472,6 +472,66 @@ mod tests {
                 "{}",
                 call.name()
             );
+        }
+    }
+
+    /// The Model Exchange table of FMI 2.0.4 section 3.2.3 (as the Reference
+    /// FMUs' `MASK_fmi2*` also encode it), row by row ('x' legal). Columns:
+    /// start/end, instantiated, initialization mode, event mode,
+    /// continuous-time mode, terminated, error, fatal. SetReal in
+    /// continuous-time mode: continuous inputs only (the model's check).
+    const ME_TABLE: &[(&str, &str)] = &[
+        ("fmi2GetTypesPlatform", "xxxxxxx."),
+        ("fmi2GetVersion", "xxxxxxx."),
+        ("fmi2SetDebugLogging", ".xxxxxx."),
+        ("fmi2Instantiate", "x......."),
+        ("fmi2FreeInstance", ".xxxxxx."),
+        ("fmi2SetupExperiment", ".x......"),
+        ("fmi2EnterInitializationMode", ".x......"),
+        ("fmi2ExitInitializationMode", "..x....."),
+        ("fmi2Terminate", "...xx..."),
+        ("fmi2Reset", ".xxxxxx."),
+        ("fmi2GetReal", "..xxxxx."),
+        ("fmi2GetInteger", "..xxxxx."),
+        ("fmi2GetBoolean", "..xxxxx."),
+        ("fmi2GetString", "..xxxxx."),
+        ("fmi2SetReal", ".xxxx..."),
+        ("fmi2SetInteger", ".xxx...."),
+        ("fmi2SetBoolean", ".xxx...."),
+        ("fmi2SetString", ".xxx...."),
+        ("fmi2GetFMUstate", ".xxxxxx."),
+        ("fmi2SetFMUstate", ".xxxxxx."),
+        ("fmi2FreeFMUstate", ".xxxxxx."),
+        ("fmi2SerializedFMUstateSize", ".xxxxxx."),
+        ("fmi2SerializeFMUstate", ".xxxxxx."),
+        ("fmi2DeSerializeFMUstate", ".xxxxxx."),
+        ("fmi2GetDirectionalDerivative", "..xxxxx."),
+        ("fmi2EnterEventMode", "...xx..."),
+        ("fmi2NewDiscreteStates", "...x...."),
+        ("fmi2EnterContinuousTimeMode", "...x...."),
+        ("fmi2CompletedIntegratorStep", "....x..."),
+        ("fmi2SetTime", "...xx..."),
+        ("fmi2SetContinuousStates", "....x..."),
+        ("fmi2GetEventIndicators", "..xxxxx."),
+        ("fmi2GetContinuousStates", "..xxxxx."),
+        ("fmi2GetDerivatives", "...xxxx."),
+        ("fmi2GetNominalsOfContinuousStates", ".x.xxxx."),
+    ];
+    const ME_COLUMNS: [ModelState; 8] = [Se, Inst, Init, Ev, Ct, Term, Er, ModelState::Fatal];
+
+    #[test]
+    fn model_exchange_rows_equal_the_standards_table() {
+        assert_eq!(
+            ME_TABLE.len(),
+            35,
+            "25 common + 10 model-exchange functions"
+        );
+        for (name, row) in ME_TABLE {
+            let call = call_named(name);
+            assert_ne!(call.interface(), Interface::CoSimulation);
+            for (state, mark) in ME_COLUMNS.iter().zip(row.chars()) {
+                assert_eq!(allowed(call, *state), mark == 'x', "{name} in {state}");
+            }
         }
     }
 

@@ -4,6 +4,7 @@
 
 mod doc;
 mod plot;
+mod pump;
 mod variables;
 
 use std::fs;
@@ -221,6 +222,8 @@ fn run() -> Res<PathBuf> {
     )?;
     fs::rename(&tmp, &fmu)
         .map_err(|e| format!("cannot move {} to {}: {e}", tmp.display(), fmu.display()))?;
+    let pump = pump::package(&root, &target)?;
+    step(&format!("wrote {}", pump.display()));
     Ok(fmu)
 }
 

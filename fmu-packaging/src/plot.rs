@@ -167,6 +167,24 @@ pub fn svg_line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series
         (mt + h - mb) / 2.0,
         escape(y_label)
     );
+    // legend in the right-hand corner (top or bottom) that covers fewer data points
+    let legend_h = 16.0 * series.len() as f64 + 8.0;
+    let covered = |top: f64| {
+        series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|&&(x, y)| {
+                let (px, py) = (sx(x), sy(y));
+                px >= w - mr - 115.0 && py >= top && py <= top + legend_h
+            })
+            .count()
+    };
+    let bottom = h - mb - legend_h - 4.0;
+    let legend_top = if covered(bottom) < covered(mt) {
+        bottom
+    } else {
+        mt
+    };
     for (i, ser) in series.iter().enumerate() {
         let color = COLORS[i % COLORS.len()];
         let mut d = String::new();
@@ -182,7 +200,7 @@ pub fn svg_line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series
             r#"<polyline fill="none" stroke="{color}" stroke-width="1.4" points="{}"/>"#,
             d.trim_end()
         );
-        let ly = mt + 16.0 + 16.0 * i as f64;
+        let ly = legend_top + 16.0 + 16.0 * i as f64;
         let lx = w - mr - 110.0;
         let _ = write!(
             s,

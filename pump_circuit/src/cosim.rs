@@ -62,7 +62,11 @@ pub fn jacobi_circuit(
                 Pt: 0.0,
             });
         }
-        ps.set_inputs(PumpInputs { n: u.n, P, Pt: u.Pt });
+        ps.set_inputs(PumpInputs {
+            n: u.n,
+            P,
+            Pt: u.Pt,
+        });
         samples.push(sample(&vs, &ps, valve));
         if k == n {
             break;

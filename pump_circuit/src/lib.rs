@@ -6,9 +6,11 @@
 //! - [`monolithic`]: valve + pump in one `Rodas4<9>`: the reference (issue 6 (c)).
 //! - [`cosim`]: the same circuit as a Jacobi co-simulation of `ValveSim` and
 //!   [`pump_sim::PumpSim`] (the algorithm of the fmpy and OSP masters, without FMI).
+//! - [`fmu`]: [`fmu::Pump`] behind the FMI 2.0 layer, the C API of `pump_circuit.fmu`.
 //! - [`scenario`]: the circuit scenario C1 and its key figures.
 
 pub mod cosim;
+pub mod fmu;
 pub mod model;
 pub mod monolithic;
 pub mod params;

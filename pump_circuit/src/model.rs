@@ -59,7 +59,11 @@ pub struct PumpInputError {
 
 impl std::fmt::Display for PumpInputError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "invalid input {} = {}: {}", self.name, self.value, self.reason)
+        write!(
+            f,
+            "invalid input {} = {}: {}",
+            self.name, self.value, self.reason
+        )
     }
 }
 

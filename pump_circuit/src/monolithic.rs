@@ -80,10 +80,12 @@ impl OdeSystem<N> for CircuitOde<'_> {
         let mut j = SMatrix::<f64, N, N>::zeros();
         j.fixed_view_mut::<7, 7>(0, 0).copy_from(&jv.dfdx);
         // valve: d f_v / d Q through its input Qp (column 1 of dfdu)
-        j.fixed_view_mut::<7, 1>(0, I_Q).copy_from(&jv.dfdu.column(1));
+        j.fixed_view_mut::<7, 1>(0, I_Q)
+            .copy_from(&jv.dfdu.column(1));
         j.fixed_view_mut::<2, 2>(I_PH, I_PH).copy_from(&jp.dfdx);
         // pump: d f_p / d P through its input P (column 1 of dfdu)
-        j.fixed_view_mut::<2, 1>(I_PH, idx::P).copy_from(&jp.dfdu.column(1));
+        j.fixed_view_mut::<2, 1>(I_PH, idx::P)
+            .copy_from(&jp.dfdu.column(1));
         let ftv = jv.dfdu.column(0) * dav;
         let ft = CircuitState::from_fn(|i, _| if i < 7 { ftv[i] } else { jp.dfdt[i - 7] });
         (j, ft)
@@ -141,7 +143,9 @@ pub struct CircuitTrajectory {
 
 fn options(rtol: f64) -> Result<SolverOptions<N>, SolverError> {
     if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) {
-        return Err(SolverError::InvalidInput(format!("tolerance {rtol} must be in (0, 1)")));
+        return Err(SolverError::InvalidInput(format!(
+            "tolerance {rtol} must be in (0, 1)"
+        )));
     }
     let mut o = SolverOptions::new(SVector::from(CIRCUIT_NOMINAL) * rtol);
     o.rtol = rtol;
@@ -247,7 +251,10 @@ pub fn simulate_circuit(
 pub const CIRCUIT_CSV_HEADER: &str = "t,P,P1,P2,x,vx,y,vy,Ph,Q,dPdt,dQdt,Qpump,Qv,Qrv,av,n_eff";
 
 /// Write a trajectory as CSV (header [`CIRCUIT_CSV_HEADER`]).
-pub fn write_circuit_csv(traj: &CircuitTrajectory, mut w: impl std::io::Write) -> std::io::Result<()> {
+pub fn write_circuit_csv(
+    traj: &CircuitTrajectory,
+    mut w: impl std::io::Write,
+) -> std::io::Result<()> {
     writeln!(w, "{CIRCUIT_CSV_HEADER}")?;
     for s in &traj.samples {
         write!(w, "{:e}", s.t)?;

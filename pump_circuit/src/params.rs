@@ -85,7 +85,11 @@ pub struct PumpParamError {
 
 impl fmt::Display for PumpParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid parameter {} = {}: {}", self.name, self.value, self.reason)
+        write!(
+            f,
+            "invalid parameter {} = {}: {}",
+            self.name, self.value, self.reason
+        )
     }
 }
 

@@ -3,7 +3,8 @@
 #![allow(non_snake_case)]
 
 use crate::model::{
-    pump_derivatives, pump_jacobian, pump_outputs, pump_rest_state, PumpInputs, PumpOutputs, PumpState,
+    pump_derivatives, pump_jacobian, pump_outputs, pump_rest_state, PumpInputs, PumpOutputs,
+    PumpState,
 };
 use crate::params::PumpParams;
 use nalgebra::{SMatrix, SVector};
@@ -38,14 +39,25 @@ pub struct PumpSim {
 
 impl PumpSim {
     /// At rest (`Ph = Pt`, `Q = 0`) at `t0`, relative tolerance `rtol` in (0, 1).
-    pub fn new(params: PumpParams, inputs: PumpInputs, t0: f64, rtol: f64) -> Result<Self, SolverError> {
+    pub fn new(
+        params: PumpParams,
+        inputs: PumpInputs,
+        t0: f64,
+        rtol: f64,
+    ) -> Result<Self, SolverError> {
         if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) {
-            return Err(SolverError::InvalidInput(format!("tolerance {rtol} must be in (0, 1)")));
+            return Err(SolverError::InvalidInput(format!(
+                "tolerance {rtol} must be in (0, 1)"
+            )));
         }
         let mut o = SolverOptions::new(SVector::from(PUMP_NOMINAL) * rtol);
         o.rtol = rtol;
         let solver = Rodas4::new(t0, pump_rest_state(&inputs), o)?;
-        Ok(Self { params, inputs, solver })
+        Ok(Self {
+            params,
+            inputs,
+            solver,
+        })
     }
     /// Current time [s].
     #[must_use]
@@ -56,6 +68,11 @@ impl PumpSim {
     #[must_use]
     pub fn state(&self) -> &PumpState {
         self.solver.y()
+    }
+    /// The parameters in force.
+    #[must_use]
+    pub fn params(&self) -> &PumpParams {
+        &self.params
     }
     /// Inputs in force.
     #[must_use]

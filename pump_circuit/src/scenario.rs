@@ -24,7 +24,10 @@ pub struct CircuitSchedule {
 
 impl Default for CircuitSchedule {
     fn default() -> Self {
-        Self { n: N_1500_RPM, Pt: 0.0 }
+        Self {
+            n: N_1500_RPM,
+            Pt: 0.0,
+        }
     }
 }
 

@@ -7,7 +7,7 @@ use pilot_valve::model::{self, idx, Inputs, Params};
 use pilot_valve::solver::OdeSystem;
 use pump_circuit::cosim::jacobi_circuit;
 use pump_circuit::model::{pump_derivatives, pump_jacobian, PumpInputs, PumpState};
-use pump_circuit::monolithic::{simulate_circuit, CircuitOde, CircuitSpec, CircuitState, StepInputs, I_PH, I_Q};
+use pump_circuit::monolithic::{simulate_circuit, CircuitOde, CircuitSpec, StepInputs, I_PH, I_Q};
 use pump_circuit::scenario::{circuit_figures, CircuitSchedule, InputMode, T_END};
 use pump_circuit::{PumpParams, N_1500_RPM};
 use std::sync::OnceLock;
@@ -74,7 +74,8 @@ fn pump_jacobian_matches_finite_differences() {
             xp[k] += dx;
             let mut xm = x;
             xm[k] -= dx;
-            let fd = (pump_derivatives(&p, t, &xp, &u) - pump_derivatives(&p, t, &xm, &u)) / (2.0 * dx);
+            let fd =
+                (pump_derivatives(&p, t, &xp, &u) - pump_derivatives(&p, t, &xm, &u)) / (2.0 * dx);
             for i in 0..2 {
                 assert!(
                     (fd[i] - j.dfdx[(i, k)]).abs() <= 1e-6 * j.dfdx[(i, k)].abs().max(1e-30),
@@ -94,7 +95,9 @@ fn pump_jacobian_matches_finite_differences() {
                     Pt: a[2],
                 }
             };
-            let fd = (pump_derivatives(&p, t, &x, &mk(1.0)) - pump_derivatives(&p, t, &x, &mk(-1.0))) / (2.0 * d);
+            let fd = (pump_derivatives(&p, t, &x, &mk(1.0))
+                - pump_derivatives(&p, t, &x, &mk(-1.0)))
+                / (2.0 * d);
             for i in 0..2 {
                 assert!(
                     (fd[i] - j.dfdu[(i, k)]).abs() <= 1e-6 * j.dfdu[(i, k)].abs().max(1e-30),
@@ -103,8 +106,12 @@ fn pump_jacobian_matches_finite_differences() {
             }
         }
         let dt = 1e-5;
-        let fd = (pump_derivatives(&p, t + dt, &x, &u) - pump_derivatives(&p, t - dt, &x, &u)) / (2.0 * dt);
-        assert!((fd - j.dfdt).norm() <= 1e-6 * j.dfdt.norm().max(1.0), "dfdt at t = {t}");
+        let fd = (pump_derivatives(&p, t + dt, &x, &u) - pump_derivatives(&p, t - dt, &x, &u))
+            / (2.0 * dt);
+        assert!(
+            (fd - j.dfdt).norm() <= 1e-6 * j.dfdt.norm().max(1.0),
+            "dfdt at t = {t}"
+        );
     }
 }
 
@@ -171,7 +178,10 @@ fn steady_pressure_is_the_valve_alone_relief_pressure_at_that_flow() {
     // the hose drop at that flow is Rh Q
     let pv = PumpParams::default();
     let drop = f.Ph - f.P;
-    assert!((drop - pv.values().Rh * f.Q).abs() < 1e-3 * drop, "hose drop {drop} Pa");
+    assert!(
+        (drop - pv.values().Rh * f.Q).abs() < 1e-3 * drop,
+        "hose drop {drop} Pa"
+    );
 }
 
 /// Flow balance: at 0.9 s the pump delivery Dp n - kleak (Ph - Pt) equals the hose flow,
@@ -182,8 +192,18 @@ fn flow_balance_in_steady_state() {
     let pv = PumpParams::default();
     let delivered = pv.values().Dp * N_1500_RPM - pv.values().kleak * f.Ph;
     assert!((f.Qpump - delivered).abs() < 1e-12);
-    assert!((f.Q - f.Qpump).abs() < 1e-5 * f.Q, "Q {} vs Qpump {}", f.Q, f.Qpump);
-    assert!((f.Qrv - f.Q).abs() < 1e-4 * f.Q, "Qrv {} vs Q {}", f.Qrv, f.Q);
+    assert!(
+        (f.Q - f.Qpump).abs() < 1e-5 * f.Q,
+        "Q {} vs Qpump {}",
+        f.Q,
+        f.Qpump
+    );
+    assert!(
+        (f.Qrv - f.Q).abs() < 1e-4 * f.Q,
+        "Qrv {} vs Q {}",
+        f.Qrv,
+        f.Q
+    );
     // open DCV at 0.1 s and 1.5 s: the DCV takes the flow at ~7 bar
     let s = &mono().samples;
     for t in [0.1, T_END] {
@@ -195,7 +215,11 @@ fn flow_balance_in_steady_state() {
             x.Qrv,
             x.y[I_Q]
         );
-        assert!((x.y[idx::P] - 7.04e5).abs() < 0.02e5, "t = {t}: P = {}", x.y[idx::P]);
+        assert!(
+            (x.y[idx::P] - 7.04e5).abs() < 0.02e5,
+            "t = {t}: P = {}",
+            x.y[idx::P]
+        );
     }
 }
 
@@ -206,7 +230,11 @@ fn flow_balance_in_steady_state() {
 /// `h max|dP/dt|` and `h max|dQ/dt|` taken over the reference run (0.95 bar, 6.7e-6 m3/s).
 #[test]
 fn jacobi_agrees_with_monolithic_within_the_coupling_bound() {
-    let (v, p, s) = (Params::default(), PumpParams::default(), CircuitSchedule::default());
+    let (v, p, s) = (
+        Params::default(),
+        PumpParams::default(),
+        CircuitSchedule::default(),
+    );
     for mode in [InputMode::Ramp, InputMode::Hold] {
         let h = 1e-4;
         let spec = CircuitSpec {

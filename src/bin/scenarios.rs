@@ -71,7 +71,8 @@ fn run(a: &Args) -> Result<(), String> {
     let bar = |p: f64| p * 1e-5;
     if a.scenario == "s2" {
         let f = scenario::s2_figures(&traj);
-        println!("cracking pressure       {:9.3} bar", bar(f.p_crack));
+        println!("cracking pressure       {:9.3} bar (pilot lift > 1 um)", bar(f.p_crack));
+        println!("cracking pressure       {:9.3} bar (relief flow > 1 % of 60 L/min)", bar(f.p_crack_flow));
         println!("pressure at 60 L/min    {:9.3} bar", bar(f.p_rated));
         println!("override                {:9.3} bar", bar(f.override_));
         println!("P at 30 L/min rising    {:9.3} bar", bar(f.p_half_rising));
@@ -79,7 +80,7 @@ fn run(a: &Args) -> Result<(), String> {
     } else {
         let f = scenario::s1_figures(&traj);
         println!("P with DCV open         {:9.3} bar", bar(f.p_open));
-        println!("cracking pressure       {:9.3} bar", bar(f.p_crack));
+        println!("cracking pressure       {:9.3} bar (pilot lift > 1 um)", bar(f.p_crack));
         println!("peak pressure           {:9.3} bar at t = {:.4} s", bar(f.p_peak), f.t_peak);
         println!("overshoot               {:9.2} %", 100.0 * f.overshoot);
         println!("2 % settling time       {:9.4} s", f.t_settle);

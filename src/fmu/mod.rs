@@ -7,14 +7,18 @@
 //!   (which build.rs checks against `PARAM_SPECS` and `Inputs::default()`).
 //! - [`variables`]: the types of that table.
 //! - [`valve`]: get/set with validation, initialisation, stepping.
+//! - [`me`]: Model Exchange state and the exact directional derivatives.
 
 pub mod md;
+pub mod me;
 mod valve;
 pub mod variables;
 
 pub use valve::Valve;
 
-// The 44 `fmi2*` C functions of the cdylib, for `Valve`.
+// The 44 `fmi2*` C functions of the cdylib, for `Valve` (feature `fmu-exports`, default;
+// pump_circuit links this crate without it so that its cdylib exports only the pump's).
+#[cfg(feature = "fmu-exports")]
 fmi2_layer::export_fmi2!(Valve);
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 //! dependencies), and get/set validation of [`Valve`].
 #![allow(non_snake_case)]
 
-use super::md::{self, INITIAL_UNKNOWNS, OUTPUTS, VARIABLES};
+use super::md::{self, DERIVATIVES, INITIAL_UNKNOWNS, OUTPUTS, VARIABLES};
 use super::variables::{Causality, DependencyKind, Initial, Start, VarType, Variability};
 use super::Valve;
 use crate::fmi2::{Fmi2Model, Phase, Severity};
@@ -122,10 +122,23 @@ fn states_and_flows_are_calculated_outputs_and_steady_init_is_false() {
             Start::Boolean(false)
         )
     );
-    // Every output is an initial unknown (calculated).
+    // Every output and every state derivative is an initial unknown (calculated).
     let iu: Vec<usize> = INITIAL_UNKNOWNS.iter().map(|u| u.var).collect();
-    let outs: Vec<usize> = OUTPUTS.iter().map(|u| u.var).collect();
-    assert_eq!(iu, outs);
+    let mut expected: Vec<usize> = OUTPUTS.iter().map(|u| u.var).collect();
+    expected.extend(DERIVATIVES.iter().map(|u| u.var));
+    assert_eq!(iu, expected);
+    // The derivatives, in state order: der(P) ... der(vy), of the states P ... vy.
+    for (k, d) in DERIVATIVES.iter().enumerate() {
+        let v = &VARIABLES[d.var];
+        assert_eq!(v.name, format!("der({})", STATE_NAMES[k]));
+        assert_eq!(v.derivative_of, Some(pos(STATE_NAMES[k])));
+        assert_eq!(v.vr, 300 + k as u32, "the reserved layout");
+        assert_eq!(v.causality, Causality::Local);
+    }
+    // Nominals that suit the scale.
+    let nominal: Vec<Option<f64>> = STATE_NAMES.iter().map(|n| var(n).nominal).collect();
+    let (pa, lift, vel) = (Some(1e7), Some(1e-4), Some(1e-2));
+    assert_eq!(nominal, [pa, pa, pa, lift, vel, lift, vel]);
 }
 
 #[test]
@@ -187,60 +200,128 @@ fn xml_ranges_agree_with_params_new() {
     }
 }
 
-/// The declared direct feedthrough is the true one: at a generic open state,
-/// d(output)/d(input) is nonzero exactly where the XML declares a dependency,
-/// and `fixed` is a factor that does not change with the state.
-#[test]
-fn output_dependencies_are_the_true_ones() {
-    let p = Params::default();
-    let xa = State::from([100e5, 95e5, 90e5, 1e-4, 0.01, 2e-5, 1e-3]);
-    let xb = State::from([120e5, 110e5, 104e5, 2e-4, -0.02, 3e-5, -1e-3]);
-    let u = Inputs {
-        av: 1e-5,
-        Qp: 5e-4,
-        Pt: 2e5,
-    };
-    let (_, _, dua) = model::output_jacobian(&p, &xa, &u);
-    let (_, _, dub) = model::output_jacobian(&p, &xb, &u);
-    let inputs = ["av", "Qp", "Pt"];
+/// States and inputs in every regime: open and moving, seated at rest, below
+/// the seat and beyond the stroke stops (contact forces), laminar (tiny
+/// pressure drops) and turbulent orifices; DCV closed and open.
+fn sample_points() -> Vec<(State, Inputs)> {
+    let states = [
+        [100e5, 95e5, 90e5, 1e-4, 0.01, 2e-5, 1e-3],
+        [120e5, 110e5, 104e5, 2e-4, -0.02, 3e-5, -1e-3],
+        [50e5, 50e5, 50e5, 0.0, 0.0, 0.0, 0.0],
+        [50e5, 49e5, 48e5, -1e-6, -0.01, -1e-7, -0.01],
+        [150e5, 140e5, 130e5, 5.1e-3, 0.01, 1.01e-3, 0.01],
+        [1e3, 2e3, 3e3, 1e-3, 0.3, 1e-4, 0.1],
+    ];
+    let inputs = [
+        Inputs {
+            av: 1e-5,
+            Qp: 5e-4,
+            Pt: 2e5,
+        },
+        Inputs {
+            av: 0.0,
+            Qp: 1e-4,
+            Pt: 0.0,
+        },
+        Inputs {
+            av: 3e-6,
+            Qp: 8e-4,
+            Pt: 1e5,
+        },
+    ];
+    let mut v = Vec::new();
+    for s in states {
+        for u in inputs {
+            v.push((State::from(s), u));
+        }
+    }
+    v
+}
+
+/// The row of `[d/dx | d/du]` (7 states, then av, Qp, Pt) of an unknown of
+/// ModelStructure: a state output, a flow or a state derivative.
+fn jacobian_row(name: &str, p: &Params, x: &State, u: &Inputs) -> [f64; 10] {
     let flows = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"];
-    for unknown in &OUTPUTS {
+    let (_, hx, hu) = model::output_jacobian(p, x, u);
+    let j = model::jacobian(p, x, u);
+    std::array::from_fn(|k| {
+        if let Some(i) = STATE_NAMES.iter().position(|s| *s == name) {
+            f64::from(u8::from(k == i))
+        } else if let Some(i) = flows.iter().position(|f| *f == name) {
+            if k < 7 {
+                hx[(i, k)]
+            } else {
+                hu[(i, k - 7)]
+            }
+        } else {
+            let i = STATE_NAMES
+                .iter()
+                .position(|s| name == format!("der({s})"))
+                .unwrap_or_else(|| panic!("`{name}` is no unknown"));
+            if k < 7 {
+                j.dfdx[(i, k)]
+            } else {
+                j.dfdu[(i, k - 7)]
+            }
+        }
+    })
+}
+
+/// The declared dependencies of Outputs and Derivatives are the true ones:
+/// an entry of the exact Jacobian is nonzero at some sample point exactly
+/// where the XML declares a dependency (states and inputs); `constant` is a
+/// factor 1 everywhere (for these unknowns), `fixed` a factor that changes
+/// neither with the state nor with the inputs, `dependent` one that does.
+#[test]
+fn output_and_derivative_dependencies_are_the_true_ones() {
+    let p = Params::default();
+    let points = sample_points();
+    let knowns: Vec<usize> = STATE_NAMES
+        .iter()
+        .chain(&["av", "Qp", "Pt"])
+        .map(|n| pos(n))
+        .collect();
+    let mut checked = 0;
+    for unknown in OUTPUTS.iter().chain(&DERIVATIVES) {
         let name = VARIABLES[unknown.var].name;
         let deps = unknown
             .dependencies
-            .expect("every output lists its dependencies");
-        let Some(row) = flows.iter().position(|f| *f == name) else {
-            assert!(
-                deps.is_empty(),
-                "state output `{name}` has no direct feedthrough"
-            );
-            continue;
-        };
-        for (col, input) in inputs.iter().enumerate() {
-            let declared = deps.iter().find(|d| d.var == pos(input));
-            let (a, b) = (dua[(row, col)], dub[(row, col)]);
-            assert_eq!(
-                declared.is_some(),
-                a != 0.0,
-                "{name} on {input}: d/du = {a}"
-            );
-            match declared.map(|d| d.kind) {
+            .expect("every unknown lists its dependencies");
+        for d in deps {
+            assert!(knowns.contains(&d.var), "{name}: dependency on a non-known");
+        }
+        let rows: Vec<[f64; 10]> = points
+            .iter()
+            .map(|(x, u)| jacobian_row(name, &p, x, u))
+            .collect();
+        for (col, &known) in knowns.iter().enumerate() {
+            let kname = VARIABLES[known].name;
+            let declared = deps.iter().find(|d| d.var == known).map(|d| d.kind);
+            let values: Vec<f64> = rows.iter().map(|r| r[col]).collect();
+            let nonzero = values.iter().any(|&a| a != 0.0);
+            let same = values.iter().all(|&a| a == values[0]);
+            assert_eq!(declared.is_some(), nonzero, "{name} on {kname}: {values:?}");
+            match declared {
+                None => {}
+                Some(DependencyKind::Constant) => {
+                    assert!(values.iter().all(|&a| a == 1.0), "{name} on {kname}: not 1")
+                }
                 Some(DependencyKind::Fixed) => {
-                    assert_eq!(
-                        a, b,
-                        "{name} on {input}: `fixed` but the factor changes with the state"
-                    );
+                    assert!(same, "{name} on {kname}: `fixed` but the factor changes")
                 }
                 Some(DependencyKind::Dependent) => {
-                    assert_ne!(a, b, "{name} on {input}: could be declared fixed")
+                    assert!(!same, "{name} on {kname}: could be declared fixed")
                 }
-                Some(k) => panic!("{name} on {input}: unexpected kind {k:?}"),
-                None => assert_eq!(b, 0.0),
+                Some(k) => panic!("{name} on {kname}: unexpected kind {k:?}"),
             }
+            checked += 1;
         }
     }
-    // Ql = kl (P - Pt): the fixed factor is -kl.
-    assert_eq!(dua[(5, 2)], -p.kl);
+    assert_eq!(checked, 21 * 10);
+    // Ql = kl (P - Pt): the fixed factors are kl and -kl.
+    let (x, u) = points[0];
+    let (_, hx, hu) = model::output_jacobian(&p, &x, &u);
+    assert_eq!((hx[(5, 0)], hu[(5, 2)]), (p.kl, -p.kl));
 }
 
 // ---------------------------------------------------------------- get/set
@@ -267,6 +348,16 @@ fn start_values_are_readable_before_initialisation() {
                 assert_eq!(v.get_real(info.vr).unwrap(), s, "{}", info.name)
             }
             (VarType::Boolean, Start::Boolean(s)) => assert_eq!(v.get_boolean(info.vr).unwrap(), s),
+            (VarType::Real, Start::None) if info.derivative_of.is_some() => {
+                // der(state): dx/dt at the rest state (the pump fills the inlet cavity).
+                let p = Params::default();
+                let u = Inputs::default();
+                let f = model::derivatives(&p, &model::rest_state(&u), &u);
+                let k = DERIVATIVES
+                    .iter()
+                    .position(|d| VARIABLES[d.var].vr == info.vr);
+                assert_eq!(v.get_real(info.vr).unwrap(), f[k.unwrap()], "{}", info.name);
+            }
             (VarType::Real, Start::None) => {
                 // Outputs: the initial state (rest at Pt = 0), all zero.
                 assert_eq!(v.get_real(info.vr).unwrap(), 0.0, "{}", info.name);

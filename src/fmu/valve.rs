@@ -5,6 +5,7 @@
 #![allow(non_snake_case)]
 
 use super::md;
+use super::me::{self, MeRun};
 use super::variables::{Causality, VarType, Variability, VariableInfo};
 use crate::fmi2::{Fmi2Model, ModelError, Phase, ValueReference};
 use crate::model::{
@@ -13,12 +14,13 @@ use crate::model::{
 use crate::simulator::ValveSim;
 use serde::{Deserialize, Serialize};
 
-/// The valve as an FMI 2.0 co-simulation slave.
+/// The valve as an FMI 2.0 co-simulation slave or model-exchange model.
 ///
 /// Before `fmi2ExitInitializationMode` it holds what the importer set
-/// (parameters, inputs, input slopes, `steady_init`); the integrator
-/// ([`ValveSim`]) is created by [`Fmi2Model::exit_initialization`]. `Clone`
-/// copies plain data (no heap): FMU states are clones.
+/// (parameters, inputs, input slopes, `steady_init`); initialisation creates
+/// the integrator ([`ValveSim`], Co-Simulation) or the [`MeRun`] whose states
+/// the importer's integrator sets (Model Exchange). `Clone` copies plain data
+/// (no heap): FMU states are clones.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Valve {
     /// Parameter values as set (MODEL.md 8). Each value was accepted by
@@ -37,8 +39,12 @@ pub struct Valve {
     start_time: f64,
     /// fmi2SetupExperiment stop time [s], if defined.
     stop_time: Option<f64>,
-    /// The running simulation, after initialisation.
+    /// The running simulation, after initialisation (Co-Simulation).
     sim: Option<ValveSim>,
+    /// A Model Exchange instance (set by fmi2Instantiate, kept by fmi2Reset).
+    model_exchange: bool,
+    /// The Model Exchange run, after initialisation.
+    me_run: Option<MeRun>,
 }
 
 /// The input field of `u` named `name` (MODEL.md 2).
@@ -104,6 +110,41 @@ fn output_value(vr: ValueReference, x: &State, q: &Outputs) -> Option<f64> {
 }
 
 impl Valve {
+    /// Initialised (fmi2ExitInitializationMode done), in either interface.
+    fn initialised(&self) -> bool {
+        self.sim.is_some() || self.me_run.is_some()
+    }
+
+    /// The inputs now: of the run, or as set before initialisation.
+    fn current_inputs(&self) -> Inputs {
+        match (&self.me_run, &self.sim) {
+            (Some(m), _) => m.inputs,
+            (None, Some(sim)) => sim.inputs(),
+            (None, None) => self.inputs,
+        }
+    }
+
+    /// Parameters, state and inputs now (before initialisation: the initial
+    /// state for the parameters and inputs set so far).
+    fn current(&self) -> Result<(Params, State, Inputs), ModelError> {
+        match (&self.me_run, &self.sim) {
+            (Some(m), _) => Ok((m.params, m.x, m.inputs)),
+            (None, Some(sim)) => Ok((*sim.params(), *sim.state(), sim.inputs())),
+            (None, None) => {
+                let p = self.checked_params()?;
+                let x = self.initial_state(&p)?;
+                Ok((p, x, self.inputs))
+            }
+        }
+    }
+
+    /// The Model Exchange run (an error before initialisation).
+    fn me_run_mut(&mut self) -> Result<&mut MeRun, ModelError> {
+        self.me_run
+            .as_mut()
+            .ok_or_else(|| ModelError::error("Model Exchange: not initialised"))
+    }
+
     /// The running simulation, if initialised.
     #[must_use]
     pub fn sim(&self) -> Option<&ValveSim> {
@@ -142,6 +183,9 @@ impl Valve {
     /// The state and flows now: of the simulation, or before initialisation
     /// those of the initial state (the FMI initial unknowns).
     fn state_and_flows(&self) -> Result<(State, Outputs), ModelError> {
+        if let Some(m) = &self.me_run {
+            return Ok((m.x, model::outputs(&m.params, &m.x, &m.inputs)));
+        }
         match &self.sim {
             Some(sim) => Ok((*sim.state(), sim.outputs())),
             None => {
@@ -154,10 +198,15 @@ impl Valve {
 
     fn set_input(&mut self, v: &VariableInfo, value: f64) -> Result<(), ModelError> {
         let name = v.name;
-        let mut u = self.sim.as_ref().map_or(self.inputs, ValveSim::inputs);
+        let mut u = self.current_inputs();
         *input_mut(&mut u, name)
             .ok_or_else(|| ModelError::error(format!("`{name}` is not an input")))? = value;
         u.validate().map_err(|e| ModelError::error(e.to_string()))?;
+        // Model Exchange: the importer sets the inputs at each time (no slopes).
+        if let Some(m) = &mut self.me_run {
+            m.inputs = u;
+            return Ok(());
+        }
         // A new value starts a new polynomial: its own slope is zero until
         // fmi2SetRealInputDerivatives gives one; the other inputs keep theirs.
         match &mut self.sim {
@@ -194,7 +243,7 @@ impl Valve {
         phase: Phase,
     ) -> Result<(), ModelError> {
         let name = v.name;
-        let running = phase == Phase::Running || self.sim.is_some();
+        let running = phase == Phase::Running || self.initialised();
         if running && v.variability != Variability::Tunable {
             return Err(ModelError::error(format!(
                 "`{name}` is a fixed parameter: it can be set only before fmi2ExitInitializationMode"
@@ -208,6 +257,9 @@ impl Valve {
             Ok(p) => {
                 if let Some(sim) = &mut self.sim {
                     sim.set_params(p);
+                }
+                if let Some(m) = &mut self.me_run {
+                    m.params = p;
                 }
                 self.params = candidate;
                 Ok(())
@@ -247,6 +299,8 @@ impl Fmi2Model for Valve {
             start_time: md::DEFAULT_START_TIME,
             stop_time: None,
             sim: None,
+            model_exchange: false,
+            me_run: None,
         }
     }
 
@@ -256,7 +310,7 @@ impl Fmi2Model for Valve {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<(), ModelError> {
-        if self.sim.is_some() {
+        if self.initialised() {
             return Err(ModelError::error(
                 "fmi2SetupExperiment after initialisation",
             ));
@@ -294,13 +348,23 @@ impl Fmi2Model for Valve {
     /// integrator at the start time at the rest state, applies the input
     /// slopes, and with `steady_init` moves to the equilibrium (MODEL.md 8).
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
-        if self.sim.is_some() {
+        if self.initialised() {
             return Err(ModelError::error("already initialised"));
         }
         let p = self.checked_params()?;
         self.inputs
             .validate()
             .map_err(|e| ModelError::error(e.to_string()))?;
+        if self.model_exchange {
+            let x = self.initial_state(&p)?;
+            self.me_run = Some(MeRun {
+                t: self.start_time,
+                x,
+                inputs: self.inputs,
+                params: p,
+            });
+            return Ok(());
+        }
         let mut sim = ValveSim::new(p, self.inputs, self.start_time, self.rtol)
             .map_err(|e| ModelError::error(format!("cannot start the integrator: {e}")))?;
         if self.slopes
@@ -330,13 +394,22 @@ impl Fmi2Model for Valve {
                 })
             }
             Causality::Input => {
-                let u = self.sim.as_ref().map_or(self.inputs, ValveSim::inputs);
+                let u = self.current_inputs();
                 input_get(&u, v.name)
                     .ok_or_else(|| ModelError::error(format!("`{}` is not an input", v.name)))
             }
             Causality::Parameter => self.params.get(v.name).ok_or_else(|| {
                 ModelError::error(format!("`{}` is not a parameter of the model", v.name))
             }),
+            // der(state): dx/dt at the current state and inputs.
+            Causality::Local if v.derivative_of.is_some() => {
+                let i = me::DERIVATIVE_VRS
+                    .iter()
+                    .position(|&r| r == vr)
+                    .ok_or_else(|| ModelError::error(format!("`{}` cannot be read", v.name)))?;
+                let (p, x, u) = self.current()?;
+                Ok(model::derivatives(&p, &x, &u)[i])
+            }
             _ => Err(ModelError::error(format!("`{}` cannot be read", v.name))),
         }
     }
@@ -387,7 +460,7 @@ impl Fmi2Model for Valve {
         phase: Phase,
     ) -> Result<(), ModelError> {
         let v = lookup(vr, VarType::Boolean)?;
-        if phase == Phase::Running || self.sim.is_some() {
+        if phase == Phase::Running || self.initialised() {
             return Err(ModelError::error(format!(
                 "`{}` is a fixed parameter: it can be set only before fmi2ExitInitializationMode",
                 v.name
@@ -468,7 +541,11 @@ impl Fmi2Model for Valve {
     }
 
     fn time(&self) -> f64 {
-        self.sim.as_ref().map_or(self.start_time, ValveSim::t)
+        match (&self.me_run, &self.sim) {
+            (Some(m), _) => m.t,
+            (None, Some(sim)) => sim.t(),
+            (None, None) => self.start_time,
+        }
     }
 
     /// A model from fmi2DeSerializeFMUstate: every stored number finite, the
@@ -504,6 +581,96 @@ impl Fmi2Model for Valve {
                 return bad("the parameters differ from those of the simulation");
             }
         }
+        if let Some(m) = &self.me_run {
+            if !self.model_exchange || self.sim.is_some() {
+                return bad("a Model Exchange run in a Co-Simulation model");
+            }
+            if !m.t.is_finite() || m.x.iter().any(|x| !x.is_finite()) {
+                return bad("time or state not finite");
+            }
+            if m.inputs.validate().is_err() {
+                return bad("invalid inputs of the Model Exchange run");
+            }
+            if *m.params.values() != self.params {
+                return bad("the parameters differ from those of the Model Exchange run");
+            }
+        }
+        if self.model_exchange && self.sim.is_some() {
+            return bad("a co-simulation in a Model Exchange model");
+        }
+        Ok(())
+    }
+
+    /// Exact, from the model's Jacobians (see [`me`] for the semantics per
+    /// interface). Before initialisation: at the initial state.
+    fn directional_derivative(
+        &self,
+        unknowns: &[ValueReference],
+        knowns: &[ValueReference],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let (p, x, u) = self.current()?;
+        me::directional_derivative(
+            &p,
+            &x,
+            &u,
+            self.model_exchange,
+            unknowns,
+            knowns,
+            dv_known,
+            dv_unknown,
+        )
+    }
+
+    fn enter_model_exchange(&mut self) -> Result<(), ModelError> {
+        self.model_exchange = true;
+        Ok(())
+    }
+
+    fn is_model_exchange(&self) -> Option<bool> {
+        Some(self.model_exchange)
+    }
+
+    fn n_states(&self) -> usize {
+        model::N_STATES
+    }
+
+    /// In initialization mode: the initial state (rest or `steady_init`).
+    fn get_states(&self, x: &mut [f64]) -> Result<(), ModelError> {
+        let (_, s, _) = self.current()?;
+        x.copy_from_slice(s.as_slice());
+        Ok(())
+    }
+
+    /// Every state must be finite (a NaN from the importer's integrator is an
+    /// error; the states stay unchanged).
+    fn set_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(ModelError::error(format!(
+                "x[{i}] (`{}`) = {}: must be finite",
+                model::STATE_NAMES[i],
+                x[i]
+            )));
+        }
+        self.me_run_mut()?.x = State::from_column_slice(x);
+        Ok(())
+    }
+
+    fn set_time(&mut self, t: f64) -> Result<(), ModelError> {
+        self.me_run_mut()?.t = t;
+        Ok(())
+    }
+
+    fn derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
+        let (p, x, u) = self.current()?;
+        dx.copy_from_slice(model::derivatives(&p, &x, &u).as_slice());
+        Ok(())
+    }
+
+    /// The `nominal` attributes of modelDescription.xml (1e7 Pa, 1e-4 m, 1e-2 m/s).
+    fn nominals(&self, nominal: &mut [f64]) -> Result<(), ModelError> {
+        nominal.copy_from_slice(&me::nominals());
         Ok(())
     }
 

@@ -2,11 +2,16 @@
 
 #![allow(non_snake_case)]
 
-use super::{Sample, Trajectory, QP_S1, QP_S2_MAX};
+use super::{Sample, Trajectory, QP_S2_MAX};
 use crate::model::idx;
 
-/// Relief flow (main + pilot stage, leakage excluded) above which the valve counts as
-/// cracked: 1 % of the rated flow.
+/// Pilot lift above which the valve counts as cracked [m]. (A flow threshold does not
+/// work for S1: in its fast loading the flow into V1 lifts the main piston for a moment
+/// at ~50 bar whatever `yo`, before the pilot opens.)
+pub const Y_CRACK: f64 = 1e-6;
+
+/// Relief flow (main + pilot stage, leakage excluded) that marks the flow-based cracking
+/// point of S2: 1 % of the rated flow.
 pub const CRACK_FRACTION: f64 = 0.01;
 
 /// Figures of S1 (or S3), SI units.
@@ -14,7 +19,7 @@ pub const CRACK_FRACTION: f64 = 0.01;
 pub struct S1Figures {
     /// P just before the DCV closes (t = 0.1 s) [Pa].
     pub p_open: f64,
-    /// P when `Qts + Qtp` first exceeds 1 % of `Qp` after 0.1 s [Pa].
+    /// P when the pilot first lifts by more than [`Y_CRACK`] after 0.1 s [Pa].
     pub p_crack: f64,
     /// Largest P in [0.1, 0.9] s [Pa] and its time [s].
     pub p_peak: f64,
@@ -48,7 +53,7 @@ pub fn s1_figures(traj: &Trajectory) -> S1Figures {
     let window = || s.iter().filter(|x| x.t > 0.1 && x.t <= 0.9 + 1e-12);
     let peak = window().fold(at(s, 0.1), |m, x| if p(x) > p(m) { x } else { m });
     let t_settle = window().filter(|x| (p(x) - p_ss).abs() > 0.02 * p_ss).map(|x| x.t).fold(0.1, f64::max);
-    let crack = window().find(|x| x.out.Qts + x.out.Qtp > CRACK_FRACTION * QP_S1);
+    let crack = window().find(|x| x.x[idx::Y] > Y_CRACK);
     S1Figures {
         p_open: p(at(s, 0.1)),
         p_crack: crack.map_or(f64::NAN, p),
@@ -68,8 +73,10 @@ pub fn s1_figures(traj: &Trajectory) -> S1Figures {
 /// Figures of S2 (rising then falling pump flow), SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct S2Figures {
-    /// P when `Qts + Qtp` first exceeds 1 % of the rated flow on the rising ramp [Pa].
+    /// P when the pilot first lifts by more than [`Y_CRACK`] on the rising ramp [Pa].
     pub p_crack: f64,
+    /// P when `Qts + Qtp` first exceeds 1 % of the rated flow on the rising ramp [Pa].
+    pub p_crack_flow: f64,
     /// P at the rated flow (t = 2 s) [Pa].
     pub p_rated: f64,
     /// `p_rated - p_crack` [Pa].
@@ -87,11 +94,13 @@ pub struct S2Figures {
 pub fn s2_figures(traj: &Trajectory) -> S2Figures {
     let s = &traj.samples;
     let p = |x: &Sample| x.x[idx::P];
-    let crack = s.iter().take_while(|x| x.t <= 2.0).find(|x| x.out.Qts + x.out.Qtp > CRACK_FRACTION * QP_S2_MAX);
-    let p_crack = crack.map_or(f64::NAN, p);
+    let rising = || s.iter().take_while(|x| x.t <= 2.0);
+    let p_crack = rising().find(|x| x.x[idx::Y] > Y_CRACK).map_or(f64::NAN, p);
+    let p_crack_flow = rising().find(|x| x.out.Qts + x.out.Qtp > CRACK_FRACTION * QP_S2_MAX).map_or(f64::NAN, p);
     let p_rated = p(at(s, 2.0));
     S2Figures {
         p_crack,
+        p_crack_flow,
         p_rated,
         override_: p_rated - p_crack,
         p_half_rising: p(at(s, 1.0)),

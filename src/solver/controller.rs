@@ -37,7 +37,12 @@ pub(crate) struct Controller {
 
 impl Default for Controller {
     fn default() -> Self {
-        Self { h_acc: 0.0, err_acc: ERR_FLOOR, rejected: false, first: true }
+        Self {
+            h_acc: 0.0,
+            err_acc: ERR_FLOOR,
+            rejected: false,
+            first: true,
+        }
     }
 }
 
@@ -49,11 +54,9 @@ impl Controller {
     }
 
     /// Step `h` was accepted with error norm `err <= 1`: the next step size.
-    /// `remember = false` for a step shortened to land on `t_end`: its error says
-    /// little about the natural step, so the predictive history is kept as it was.
     #[inline]
     #[must_use]
-    pub(crate) fn accept(&mut self, h: f64, err: f64, remember: bool) -> f64 {
+    pub(crate) fn accept(&mut self, h: f64, err: f64) -> f64 {
         let mut fac = (quartic_root(err) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
         if self.h_acc > 0.0 {
             let gus = (self.h_acc / h) * quartic_root(err * err / self.err_acc) / SAFE;
@@ -63,9 +66,30 @@ impl Controller {
         if self.rejected {
             h_new = h_new.min(h);
         }
-        if remember {
-            self.h_acc = h;
-            self.err_acc = err.max(ERR_FLOOR);
+        self.h_acc = h;
+        self.err_acc = err.max(ERR_FLOOR);
+        self.rejected = false;
+        self.first = false;
+        h_new
+    }
+
+    /// Step `h` was shortened from the natural step `h_natural` to land on `t_end`
+    /// and accepted with error `err <= 1`. Landing must not shrink the natural
+    /// step; only when the short step already used a sizeable part of the error
+    /// budget (`err >= 0.01`, well above round-off) is its evidence used: the next
+    /// step is then `min(h_natural, 0.9 h err^(-1/4))`, at least `0.2 h`. The
+    /// predictive history is left as it was.
+    #[inline]
+    #[must_use]
+    pub(crate) fn accept_landing(&mut self, h: f64, err: f64, h_natural: f64) -> f64 {
+        let mut h_new = if err < ERR_FLOOR {
+            h_natural
+        } else {
+            let predicted = h / (quartic_root(err) / SAFE);
+            predicted.max(h / FAC_SHRINK).min(h_natural)
+        };
+        if self.rejected {
+            h_new = h_new.min(h_natural);
         }
         self.rejected = false;
         self.first = false;
@@ -100,11 +124,31 @@ mod tests {
     #[test]
     fn growth_and_shrink_are_bounded() {
         let mut c = Controller::default();
-        assert_eq!(c.accept(1.0, 0.0, true), 6.0);
+        assert_eq!(c.accept(1.0, 0.0), 6.0);
         let h = c.reject(1.0, 1e30);
         assert!((h - 0.2).abs() < 1e-15, "{h}");
         // after a rejection the next accepted step may not grow
-        assert!(c.accept(0.2, 1e-6, true) <= 0.2);
+        assert!(c.accept(0.2, 1e-6) <= 0.2);
+    }
+
+    #[test]
+    fn landing_keeps_the_natural_step_unless_the_error_says_otherwise() {
+        let mut c = Controller::default();
+        // a tiny landing step with a tiny error: the natural step survives
+        assert_eq!(c.accept_landing(1e-5, 1e-3, 1e-2), 1e-2);
+        assert_eq!(c.accept_landing(1e-5, 0.0, 1e-2), 1e-2);
+        // a landing step whose error is already large: shrink to what it predicts
+        let h = c.accept_landing(1e-5, 0.5, 1e-2);
+        assert!(h > 1e-5 && h < 1.1e-5, "{h}");
+        // the history is untouched
+        assert_eq!(
+            c,
+            Controller {
+                rejected: false,
+                first: false,
+                ..Controller::default()
+            }
+        );
     }
 
     #[test]

@@ -29,6 +29,7 @@ impl<const N: usize> Lu<N> {
 
     /// Factor `W = shift I - jac`; `None` when a pivot is zero or not finite.
     #[inline]
+    #[allow(clippy::needless_range_loop)] // index loops with compile-time bounds, on purpose
     pub(crate) fn factor_shifted(jac: &SMatrix<f64, N, N>, shift: f64) -> Option<Self> {
         let mut a: [[f64; N]; N] = jac.data.0;
         for (j, col) in a.iter_mut().enumerate() {
@@ -75,7 +76,11 @@ impl<const N: usize> Lu<N> {
                 }
             }
         }
-        Some(Self { lu: a, inv_diag, perm })
+        Some(Self {
+            lu: a,
+            inv_diag,
+            perm,
+        })
     }
 
     /// `A^-1 b` on plain arrays.

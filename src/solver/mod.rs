@@ -53,7 +53,13 @@ impl<const N: usize> SolverOptions<N> {
     /// Defaults: rtol 1e-6, the given atol, h_min 1e-14 s, h_max infinite, 500,000 steps.
     #[must_use]
     pub fn new(atol: SVector<f64, N>) -> Self {
-        Self { rtol: 1e-6, atol, h_min: 1e-14, h_max: f64::INFINITY, max_steps: 500_000 }
+        Self {
+            rtol: 1e-6,
+            atol,
+            h_min: 1e-14,
+            h_max: f64::INFINITY,
+            max_steps: 500_000,
+        }
     }
 
     /// Check every option: `rtol` and each `atol_i` finite and > 0, `h_min` finite
@@ -90,7 +96,9 @@ pub(crate) fn check_rtol(rtol: f64) -> Result<(), SolverError> {
     if rtol.is_finite() && rtol > 0.0 {
         Ok(())
     } else {
-        Err(SolverError::InvalidInput(format!("rtol = {rtol} must be finite and > 0")))
+        Err(SolverError::InvalidInput(format!(
+            "rtol = {rtol} must be finite and > 0"
+        )))
     }
 }
 
@@ -135,7 +143,10 @@ impl std::fmt::Display for SolverError {
                 write!(f, "step size {h:e} s below the minimum at t = {t} s")
             }
             Self::TooManySteps { t, steps } => {
-                write!(f, "more than {steps} steps in one call, stopped at t = {t} s")
+                write!(
+                    f,
+                    "more than {steps} steps in one call, stopped at t = {t} s"
+                )
             }
             Self::SingularMatrix { t } => write!(f, "singular iteration matrix at t = {t} s"),
             Self::InvalidTarget { t, t_end } => {

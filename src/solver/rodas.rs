@@ -67,10 +67,10 @@ enum Failure {
     Singular,
 }
 
-/// All finite: `x - x` is 0 for finite `x` and NaN otherwise (branch-free).
+/// All finite: `0 x` is 0 for finite `x` and NaN otherwise (branch-free).
 #[inline]
 fn all_finite(v: &[f64]) -> bool {
-    v.iter().fold(0.0, |acc, x| acc + (x - x)) == 0.0
+    v.iter().fold(0.0, |acc, x| acc + 0.0 * x) == 0.0
 }
 
 /// `base + sum_m c[m] ks[m]` (unrolled for fixed `N`, `M`).
@@ -151,7 +151,9 @@ impl<const N: usize> Rodas4<N> {
     /// bounded by `h_max` and by the starting-step estimate after a restart.
     pub fn set_step_size(&mut self, h: f64) -> Result<(), SolverError> {
         if !(h.is_finite() && h > 0.0) {
-            return Err(SolverError::InvalidInput(format!("step size {h} must be finite and > 0")));
+            return Err(SolverError::InvalidInput(format!(
+                "step size {h} must be finite and > 0"
+            )));
         }
         self.h = Some(h);
         Ok(())
@@ -195,8 +197,8 @@ impl<const N: usize> Rodas4<N> {
     }
 
     /// [`Rodas4::advance_to`], calling `on_step(t, y)` after every accepted step
-    /// (the last one at `t_end`); inside it, [`Rodas4::dense_output`] covers the step.
-    /// No heap allocation (as long as `on_step` does none).
+    /// (the last one at `t_end`), e.g. to record every step for a figure. No heap
+    /// allocation (as long as `on_step` does none).
     pub fn advance_to_with<S, F>(
         &mut self,
         sys: &S,
@@ -255,7 +257,10 @@ impl<const N: usize> Rodas4<N> {
             }
             if attempts >= max_steps {
                 let t = self.t;
-                return Err(self.fail(SolverError::TooManySteps { t, steps: max_steps }));
+                return Err(self.fail(SolverError::TooManySteps {
+                    t,
+                    steps: max_steps,
+                }));
             }
             attempts += 1;
 
@@ -283,12 +288,11 @@ impl<const N: usize> Rodas4<N> {
             }
 
             // Accepted.
-            let shortened = last && h_step < h;
-            let mut h_new = self.ctrl.accept(h_step, trial.err, !shortened);
-            if shortened && h_new >= h_step {
-                // Landing on t_end must not shrink the natural step.
-                h_new = h_new.max(h);
-            }
+            let h_new = if last && h_step < h {
+                self.ctrl.accept_landing(h_step, trial.err, h)
+            } else {
+                self.ctrl.accept(h_step, trial.err)
+            };
             let t_new = if last { t_end } else { self.t + h_step };
             self.commit(t_new, h_step, &trial);
             h = h_new.min(h_max);
@@ -312,7 +316,9 @@ impl<const N: usize> Rodas4<N> {
         self.stats.rhs_evals += 1;
         self.stats.jac_evals += 1;
         let l = Linearisation { f0, jac, ft };
-        let trial = self.attempt(sys, &l, h).ok_or(SolverError::SingularMatrix { t: self.t })?;
+        let trial = self
+            .attempt(sys, &l, h)
+            .ok_or(SolverError::SingularMatrix { t: self.t })?;
         if !(trial.err.is_finite() && all_finite(&trial.y_new)) {
             return Err(SolverError::NonFinite { t: self.t });
         }
@@ -358,7 +364,15 @@ impl<const N: usize> Rodas4<N> {
         let q3 = SVector::from(lin([DD21, DD22, DD23, DD24, DD25], ks));
         let q4 = SVector::from(lin([DD31, DD32, DD33, DD34, DD35], ks));
         let y1 = SVector::from(trial.y_new);
-        self.dense = Some(Dense { t0: self.t, t1: t_new, h, y0: self.y, y1, q3, q4 });
+        self.dense = Some(Dense {
+            t0: self.t,
+            t1: t_new,
+            h,
+            y0: self.y,
+            y1,
+            q3,
+            q4,
+        });
         self.t = t_new;
         self.y = y1;
         self.stats.steps += 1;
@@ -386,7 +400,11 @@ impl<const N: usize> Rodas4<N> {
         let k2 = lu.solve_array(&comb(&f2, [h * D2, C21 * inv_h], [ft, &k1]));
 
         let f3 = eval(sys, t + C3 * h, comb(y, [A31, A32], [&k1, &k2]));
-        let k3 = lu.solve_array(&comb(&f3, [h * D3, C31 * inv_h, C32 * inv_h], [ft, &k1, &k2]));
+        let k3 = lu.solve_array(&comb(
+            &f3,
+            [h * D3, C31 * inv_h, C32 * inv_h],
+            [ft, &k1, &k2],
+        ));
 
         let f4 = eval(sys, t + C4 * h, comb(y, [A41, A42, A43], [&k1, &k2, &k3]));
         let c4 = [h * D4, C41 * inv_h, C42 * inv_h, C43 * inv_h];
@@ -400,13 +418,23 @@ impl<const N: usize> Rodas4<N> {
 
         let y6 = comb(&y5, [1.0], [&k5]);
         let f6 = eval(sys, t1, y6);
-        let c6 = [C61 * inv_h, C62 * inv_h, C63 * inv_h, C64 * inv_h, C65 * inv_h];
+        let c6 = [
+            C61 * inv_h,
+            C62 * inv_h,
+            C63 * inv_h,
+            C64 * inv_h,
+            C65 * inv_h,
+        ];
         let k6 = lu.solve_array(&comb(&f6, c6, [&k1, &k2, &k3, &k4, &k5]));
         self.stats.rhs_evals += 5;
 
         let y_new = comb(&y6, [1.0], [&k6]);
         let err = self.error_norm(&k6, &y_new);
-        Some(Trial { y_new, err, k: [k1, k2, k3, k4, k5] })
+        Some(Trial {
+            y_new,
+            err,
+            k: [k1, k2, k3, k4, k5],
+        })
     }
 
     /// RMS over `i` of `e_i / (atol_i + rtol max(|y_i|, |y_new_i|))`.
@@ -438,9 +466,17 @@ impl<const N: usize> Rodas4<N> {
         }
         let n = N as f64;
         let (d0, d1, d2) = ((d0 / n).sqrt(), (d1 / n).sqrt(), (d2 / n).sqrt());
-        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         let dm = d1.max(d2);
-        let h1 = if dm <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / dm).sqrt().sqrt() };
+        let h1 = if dm <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / dm).sqrt().sqrt()
+        };
         let h = (100.0 * h0).min(h1);
         if h.is_finite() && h > 0.0 {
             h.max(self.opts.h_min)
@@ -455,7 +491,67 @@ fn check_state<const N: usize>(t: f64, y: &SVector<f64, N>) -> Result<(), Solver
         return Err(SolverError::InvalidInput(format!("t = {t} is not finite")));
     }
     if let Some(i) = y.iter().position(|v| !v.is_finite()) {
-        return Err(SolverError::InvalidInput(format!("y[{i}] = {} is not finite", y[i])));
+        return Err(SolverError::InvalidInput(format!(
+            "y[{i}] = {} is not finite",
+            y[i]
+        )));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix1, Vector1};
+
+    /// `f = 0` with a (deliberately inconsistent) `J = c`: `W = 1/(gamma h) - c` is
+    /// exactly singular at `h = 1/(gamma c)`.
+    struct SingularAt {
+        c: f64,
+    }
+
+    impl OdeSystem<1> for SingularAt {
+        fn rhs(&self, _t: f64, _y: &Vector1<f64>) -> Vector1<f64> {
+            Vector1::zeros()
+        }
+        fn jacobian(&self, _t: f64, _y: &Vector1<f64>) -> (Matrix1<f64>, Vector1<f64>) {
+            (Matrix1::new(self.c), Vector1::zeros())
+        }
+    }
+
+    fn at_singular_step(h_min: f64) -> (Rodas4<1>, SingularAt) {
+        let c = 1024.0;
+        let mut o = SolverOptions::new(Vector1::new(1e-6));
+        o.h_min = h_min;
+        let mut s = Rodas4::new(0.0, Vector1::new(1.0), o).unwrap();
+        s.fresh_start = false;
+        s.h = Some(1.0 / (GAMMA * c)); // 1/256, exact
+        (s, SingularAt { c })
+    }
+
+    #[test]
+    fn singular_matrix_is_retried_with_a_smaller_step() {
+        let (mut s, sys) = at_singular_step(1e-14);
+        s.advance_to(&sys, 1.0).unwrap();
+        assert_eq!(s.t(), 1.0);
+        assert_eq!(s.y()[0], 1.0);
+        assert!(s.stats().rejected >= 1, "{:?}", s.stats());
+    }
+
+    #[test]
+    fn singular_matrix_below_h_min_is_an_error() {
+        let (mut s, sys) = at_singular_step(1.0 / 600.0);
+        let e = s.advance_to(&sys, 1.0).unwrap_err();
+        assert_eq!(e, SolverError::SingularMatrix { t: 0.0 });
+        assert_eq!((s.t(), s.y()[0]), (0.0, 1.0));
+        assert_eq!(s.stats().rejected, 1);
+    }
+
+    #[test]
+    fn all_finite_detects_nan_and_inf() {
+        assert!(all_finite(&[0.0, -1.0, 1e308]));
+        assert!(!all_finite(&[0.0, f64::NAN]));
+        assert!(!all_finite(&[f64::INFINITY, 1.0]));
+        assert!(!all_finite(&[f64::NEG_INFINITY]));
+    }
 }

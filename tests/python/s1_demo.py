@@ -62,7 +62,7 @@ def plot(res, path: Path):
     ax1.axvspan(*util.T_CLOSE, color="0.85", lw=0)
     ax1.axvspan(*util.T_OPEN, color="0.85", lw=0)
     ax1.annotate("DCV closes", (util.T_CLOSE[1], 7), xytext=(0.2, 40), arrowprops=dict(arrowstyle="->"))
-    ax1.annotate("DCV opens", (util.T_OPEN[0], 60), xytext=(0.7, 40), arrowprops=dict(arrowstyle="->"))
+    ax1.annotate("DCV opens", (util.T_OPEN[1], 40), xytext=(1.15, 60), arrowprops=dict(arrowstyle="->"))
     ax2.plot(t, res["x"] / MM, color="C0", lw=1.2, label="x (main piston)")
     ax2.plot(t, res["y"] / MM, color="C1", lw=1.2, label="y (pilot poppet)")
     ax2.set_ylabel("lift [mm]")
@@ -71,7 +71,7 @@ def plot(res, path: Path):
     ax2.grid(alpha=0.3)
     ax2.set_xlim(0, util.T_END)
     # inset: the closure transient
-    ins = ax1.inset_axes([0.38, 0.12, 0.28, 0.5])
+    ins = ax1.inset_axes([0.3, 0.14, 0.3, 0.5])
     w = (t >= 0.095) & (t <= 0.16)
     for n, c in [("P", "C0"), ("P1", "C3"), ("P2", "C2")]:
         ins.plot(t[w], res[n][w] / BAR, color=c, lw=1)

@@ -20,3 +20,24 @@ def test_default_simulation_settles_at_relief_pressure(fmu_path):
     assert np.all(np.abs(P[last] - 114.6 * BAR) <= 0.005 * 114.6 * BAR)
     # ... and the valve passes the pump flow (steady continuity, flows in m^3/s)
     assert abs(res["Qrv"][-1] - res["Qp"][-1]) < 1e-3 * res["Qp"][-1]
+
+
+def test_fmpy_simulate_cli_out_of_the_box(fmu_path, tmp_path):
+    """`fmpy simulate pilot_valve.fmu` (no input file, no options) loads from rest and relieves."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    out_csv = tmp_path / "default.csv"
+    fmpy = Path(sys.executable).parent / "fmpy"
+    r = subprocess.run(
+        [str(fmpy), "simulate", fmu_path, "--output-file", str(out_csv)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
+    data = np.genfromtxt(out_csv, delimiter=",", names=True)
+    assert data["P"][0] == 0.0
+    assert abs(data["time"][-1] - 0.5) < 1e-9
+    assert abs(data["P"][-1] - 114.6 * BAR) <= 0.005 * 114.6 * BAR, data["P"][-1] / BAR

@@ -32,31 +32,45 @@ def init_s1(s, **params):
     s.init(av=util.AV_OPEN, Qp=util.QP, Pt=0.0, **params)
 
 
+def _mean_P(s, n=500, h=1e-4):
+    """Mean, min and max of P over n steps of h (50 ms: at yo = 3 mm the default pilot runs in
+    a ~1.3 kHz limit cycle, P rippling by about 0.06 bar peak to peak, so single samples of two
+    runs differ by their phase; the mean over ~65 periods does not)."""
+    p = []
+    for _ in range(n):
+        s.step(h)
+        p.append(s.get("P")[0])
+    p = np.array(p)
+    return p.mean(), p.min(), p.max()
+
+
 def test_yo_tuned_during_run_moves_set_pressure(unzipdir, md):
     """Default inputs (DCV closed, 30 L/min). After settling at yo = 2 mm, yo := 3 mm (tunable,
-    set between steps): P moves to the steady pressure of a fresh run with yo = 3 mm (0.01 bar),
-    about ky * 1 mm / aP0 = 49.5 bar higher (20 % band: flow forces and orifice drops)."""
+    set between steps): P moves to the relief pressure of a fresh run with yo = 3 mm (mean over
+    50 ms, to 0.01 bar), about ky * 1 mm / aP0 = 49.5 bar higher (20 % band: flow forces and
+    orifice drops)."""
     a = util.Slave(unzipdir, md, name="tuned")
     b = util.Slave(unzipdir, md, name="fresh3mm")
     try:
         a.init()
         for _ in range(300):
             a.step(H)
-        p_2mm = a.get("P")[0]
+        p_2mm, lo2, hi2 = _mean_P(a)
         a.set(yo=3 * MM)
         for _ in range(300):
             a.step(H)
-        p_tuned = a.get("P")[0]
+        p_tuned, lo_t, hi_t = _mean_P(a)
         b.init(yo=3 * MM)
-        for _ in range(300):
+        for _ in range(350):
             b.step(H)
-        p_fresh = b.get("P")[0]
+        p_fresh, lo_f, hi_f = _mean_P(b)
     finally:
         a.free()
         b.free()
     expected = util.KY * 1e-3 / (np.pi * util.DP**2 / 4)
-    print(f"yo 2 mm: {p_2mm / BAR:.4f} bar; tuned to 3 mm: {p_tuned / BAR:.4f} bar; "
-          f"fresh 3 mm: {p_fresh / BAR:.4f} bar; ky*1mm/aP0 = {expected / BAR:.2f} bar")
+    print(f"yo 2 mm: {p_2mm / BAR:.4f} bar (ripple {(hi2 - lo2) / BAR:.2e}); tuned to 3 mm: "
+          f"{p_tuned / BAR:.4f} bar (ripple {(hi_t - lo_t) / BAR:.3f}); fresh 3 mm: "
+          f"{p_fresh / BAR:.4f} bar (ripple {(hi_f - lo_f) / BAR:.3f}); ky*1mm/aP0 = {expected / BAR:.2f} bar")
     assert abs(p_2mm - 114.6 * BAR) <= 0.005 * 114.6 * BAR
     assert abs(p_tuned - p_fresh) <= 0.01 * BAR
     assert 0.8 * expected <= p_tuned - p_2mm <= 1.2 * expected

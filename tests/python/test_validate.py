@@ -54,7 +54,7 @@ def test_model_description_capabilities(md):
     assert cs.canInterpolateInputs
     assert cs.canGetAndSetFMUstate
     assert cs.canSerializeFMUstate
-    assert md.defaultExperiment.startTime in (None, 0.0)
+    assert float(md.defaultExperiment.startTime or 0) == 0.0
     assert float(md.defaultExperiment.stopTime) == 0.5
     assert float(md.defaultExperiment.tolerance) == 1e-6
     names = {v.name: v for v in md.modelVariables}

@@ -21,7 +21,10 @@ impl OdeSystem<1> for ProtheroRobinson {
         Vector1::new(-self.lambda * (y[0] - t.sin()) + t.cos())
     }
     fn jacobian(&self, t: f64, _y: &Vector1<f64>) -> (SMatrix<f64, 1, 1>, Vector1<f64>) {
-        (SMatrix::<f64, 1, 1>::new(-self.lambda), Vector1::new(self.lambda * t.cos() - t.sin()))
+        (
+            SMatrix::<f64, 1, 1>::new(-self.lambda),
+            Vector1::new(self.lambda * t.cos() - t.sin()),
+        )
     }
 }
 
@@ -196,7 +199,10 @@ pub struct Chain7 {
 
 impl Default for Chain7 {
     fn default() -> Self {
-        Self { lambda: [1.0, 10.0, 1e2, 1e3, 1e4, 1e5, 1e6], omega: 50.0 }
+        Self {
+            lambda: [1.0, 10.0, 1e2, 1e3, 1e4, 1e5, 1e6],
+            omega: 50.0,
+        }
     }
 }
 
@@ -231,7 +237,11 @@ impl OdeSystem<7> for Chain7 {
 }
 
 /// Central finite-difference check of a Jacobian (guards the test problems themselves).
-pub fn fd_jacobian_error<const N: usize, S: OdeSystem<N>>(sys: &S, t: f64, y: &SVector<f64, N>) -> f64 {
+pub fn fd_jacobian_error<const N: usize, S: OdeSystem<N>>(
+    sys: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+) -> f64 {
     let (j, ft) = sys.jacobian(t, y);
     let mut worst: f64 = 0.0;
     for k in 0..N {

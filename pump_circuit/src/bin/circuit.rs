@@ -13,7 +13,8 @@ use pump_circuit::scenario::{circuit_figures, CircuitSchedule, InputMode};
 use pump_circuit::{PumpParamValues, PumpParams};
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: circuit [--csv FILE] [--dt S] [--rtol R] [--hold] [--jacobi H] [--set NAME=VALUE]...";
+const USAGE: &str =
+    "usage: circuit [--csv FILE] [--dt S] [--rtol R] [--hold] [--jacobi H] [--set NAME=VALUE]...";
 
 fn run() -> Result<(), String> {
     let mut it = std::env::args().skip(1);
@@ -32,7 +33,9 @@ fn run() -> Result<(), String> {
             "--jacobi" => jacobi = Some(num(it.next(), "--jacobi")?),
             "--set" => {
                 let kv = it.next().ok_or("--set needs NAME=VALUE")?;
-                let (k, v) = kv.split_once('=').ok_or(format!("--set {kv}: expected NAME=VALUE"))?;
+                let (k, v) = kv
+                    .split_once('=')
+                    .ok_or(format!("--set {kv}: expected NAME=VALUE"))?;
                 let v = v.parse::<f64>().map_err(|e| format!("--set {kv}: {e}"))?;
                 if pv.set(k, v).is_err() {
                     vv.set(k, v).map_err(|e| e.to_string())?;
@@ -57,14 +60,20 @@ fn run() -> Result<(), String> {
     let lpm = |q: f64| q * 6e4;
     println!(
         "circuit C1 ({}), {} samples, {:.3} s wall, {} steps ({} rejected)",
-        jacobi.map_or("monolithic Rodas4<9>".to_string(), |h| format!("Jacobi h = {h:e} s")),
+        jacobi.map_or("monolithic Rodas4<9>".to_string(), |h| format!(
+            "Jacobi h = {h:e} s"
+        )),
         traj.samples.len(),
         el,
         traj.stats.steps,
         traj.stats.rejected
     );
     println!("P open (0.1 s)    {:9.4} bar", bar(f.p_open));
-    println!("P peak            {:9.4} bar at {:.5} s", bar(f.p_peak), f.t_peak);
+    println!(
+        "P peak            {:9.4} bar at {:.5} s",
+        bar(f.p_peak),
+        f.t_peak
+    );
     println!("2% settling time  {:9.5} s", f.t_settle);
     println!(
         "at 0.9 s: P {:.4} bar, Ph {:.4} bar, Q {:.4} L/min, Qpump {:.4} L/min, Qrv {:.4} L/min",
@@ -81,7 +90,8 @@ fn run() -> Result<(), String> {
     );
     if let Some(path) = csv {
         let file = std::fs::File::create(&path).map_err(|e| format!("{path}: {e}"))?;
-        write_circuit_csv(&traj, std::io::BufWriter::new(file)).map_err(|e| format!("{path}: {e}"))?;
+        write_circuit_csv(&traj, std::io::BufWriter::new(file))
+            .map_err(|e| format!("{path}: {e}"))?;
         println!("wrote {path}");
     }
     Ok(())

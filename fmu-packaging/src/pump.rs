@@ -1,0 +1,159 @@
+//! `target/fmu/pump_circuit.fmu` (issue 6): builds the `pump_circuit` cdylib in release and
+//! zips `pump_circuit/modelDescription.xml`, `binaries/linux64/pump_circuit.so` and a
+//! `documentation/index.html` rendered from docs/PUMP.md.
+
+use super::{cargo, read, step, write_zip, Res};
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// Builds and writes the pump FMU; returns its path.
+pub fn package(root: &Path, target: &Path) -> Res<PathBuf> {
+    // `-p pump_circuit` alone: pilot_valve is linked without its fmi2* exports.
+    cargo(root, &["build", "--release", "--lib", "-p", "pump_circuit"])?;
+    let xml_path = root.join("pump_circuit/modelDescription.xml");
+    let so_path = target.join("release/libpump_circuit.so");
+    let xml = read(&xml_path)?;
+    let so = read(&so_path)?;
+    let text = String::from_utf8_lossy(&xml);
+    if !text.contains("modelIdentifier=\"pump_circuit\"") {
+        return Err(format!(
+            "{} does not declare modelIdentifier=\"pump_circuit\" (the binary is pump_circuit.so)",
+            xml_path.display()
+        ));
+    }
+    let md_path = root.join("docs/PUMP.md");
+    let md = fs::read_to_string(&md_path)
+        .map_err(|e| format!("cannot read {}: {e}", md_path.display()))?;
+    let html = page(&md);
+    step(&format!(
+        "pump documentation/index.html: {} bytes",
+        html.len()
+    ));
+
+    let fmu_dir = target.join("fmu");
+    fs::create_dir_all(&fmu_dir)
+        .map_err(|e| format!("cannot create {}: {e}", fmu_dir.display()))?;
+    let fmu = fmu_dir.join("pump_circuit.fmu");
+    let tmp = fmu_dir.join("pump_circuit.fmu.partial");
+    write_zip(
+        &tmp,
+        &[
+            ("modelDescription.xml", &xml, 0o644),
+            ("binaries/linux64/pump_circuit.so", &so, 0o755),
+            ("documentation/index.html", html.as_bytes(), 0o644),
+        ],
+    )?;
+    fs::rename(&tmp, &fmu)
+        .map_err(|e| format!("cannot move {} to {}: {e}", tmp.display(), fmu.display()))?;
+    Ok(fmu)
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// Inline markdown: `code` spans only (the rest is escaped text).
+fn inline(s: &str) -> String {
+    let mut out = String::new();
+    for (i, part) in s.split('`').enumerate() {
+        if i % 2 == 1 {
+            out.push_str(&format!("<code>{}</code>", esc(part)));
+        } else {
+            out.push_str(&esc(part));
+        }
+    }
+    out
+}
+
+/// docs/PUMP.md as a standalone HTML page: headings, tables, lists, paragraphs.
+#[must_use]
+pub fn page(md: &str) -> String {
+    let mut body = String::new();
+    let mut para: Vec<&str> = Vec::new();
+    let mut in_list = false;
+    let mut table: Vec<&str> = Vec::new();
+    let flush_para = |body: &mut String, para: &mut Vec<&str>| {
+        if !para.is_empty() {
+            body.push_str(&format!("<p>{}</p>\n", inline(&para.join(" "))));
+            para.clear();
+        }
+    };
+    let flush_table = |body: &mut String, table: &mut Vec<&str>| {
+        if table.is_empty() {
+            return;
+        }
+        body.push_str("<table>\n");
+        for (i, row) in table.iter().enumerate() {
+            let cells: Vec<&str> = row.trim().trim_matches('|').split('|').collect();
+            if i == 1
+                && cells
+                    .iter()
+                    .all(|c| c.trim().chars().all(|ch| ch == '-' || ch == ':'))
+            {
+                continue;
+            }
+            let tag = if i == 0 { "th" } else { "td" };
+            body.push_str("<tr>");
+            for c in cells {
+                body.push_str(&format!("<{tag}>{}</{tag}>", inline(c.trim())));
+            }
+            body.push_str("</tr>\n");
+        }
+        body.push_str("</table>\n");
+        table.clear();
+    };
+    for line in md.lines() {
+        let t = line.trim_end();
+        if t.starts_with('|') {
+            flush_para(&mut body, &mut para);
+            table.push(t);
+            continue;
+        }
+        flush_table(&mut body, &mut table);
+        let item = t.strip_prefix("- ");
+        if in_list && (item.is_some() || t.is_empty() || !t.starts_with("  ")) {
+            if item.is_none() {
+                body.push_str("</li></ul>\n");
+                in_list = false;
+            } else {
+                body.push_str("</li>\n");
+            }
+        }
+        if let Some(h) = t.strip_prefix("# ") {
+            flush_para(&mut body, &mut para);
+            body.push_str(&format!("<h1>{}</h1>\n", inline(h)));
+        } else if let Some(h) = t.strip_prefix("## ") {
+            flush_para(&mut body, &mut para);
+            body.push_str(&format!("<h2>{}</h2>\n", inline(h)));
+        } else if let Some(it) = item {
+            flush_para(&mut body, &mut para);
+            if !in_list {
+                body.push_str("<ul>\n");
+                in_list = true;
+            }
+            body.push_str(&format!("<li>{}", inline(it)));
+        } else if in_list && t.starts_with("  ") {
+            body.push_str(&format!(" {}", inline(t.trim())));
+        } else if t.is_empty() {
+            flush_para(&mut body, &mut para);
+        } else {
+            para.push(t);
+        }
+    }
+    flush_table(&mut body, &mut table);
+    flush_para(&mut body, &mut para);
+    if in_list {
+        body.push_str("</li></ul>\n");
+    }
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <title>pump_circuit.fmu</title>\n<style>body{{font-family:sans-serif;max-width:60em;margin:2em auto}}\
+         table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:2px 6px}}\
+         code{{background:#eee}}</style></head>\n<body>\n\
+         <p>FMI 2.0 Co-Simulation FMU <code>pump_circuit</code> (binary-only, linux64). \
+         Variables, units and causalities: modelDescription.xml. This page is docs/PUMP.md \
+         of the pilot_valve workspace.</p>\n{body}</body></html>\n"
+    )
+}

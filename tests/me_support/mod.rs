@@ -1,0 +1,156 @@
+//! Shared by the `me_*` tests: the valve's C functions (`pilot_valve::fmu`,
+//! the exported symbols of the cdylib) driven as a Model Exchange importer
+//! does, with the capturing C logger of `fmi2_support`.
+#![allow(dead_code, non_snake_case)]
+
+#[path = "../fmi2_support/mod.rs"]
+mod fmi2_support;
+
+pub use fmi2_support::Host;
+pub use pilot_valve::fmi2::types::*;
+pub use pilot_valve::fmu::md;
+pub use pilot_valve::fmu::*;
+use std::ffi::CString;
+
+pub const OK: fmi2Status = fmi2Status::fmi2OK;
+pub const ERROR: fmi2Status = fmi2Status::fmi2Error;
+pub const NX: usize = 7;
+
+/// The state value references, `P` ... `vy`.
+pub const STATES: [u32; NX] = [
+    md::VR_P,
+    md::VR_P1,
+    md::VR_P2,
+    md::VR_x,
+    md::VR_vx,
+    md::VR_y,
+    md::VR_vy,
+];
+pub const DERS: [u32; NX] = [
+    md::VR_der_P,
+    md::VR_der_P1,
+    md::VR_der_P2,
+    md::VR_der_x,
+    md::VR_der_vx,
+    md::VR_der_y,
+    md::VR_der_vy,
+];
+pub const INPUTS: [u32; 3] = [md::VR_av, md::VR_Qp, md::VR_Pt];
+pub const FLOWS: [u32; 7] = [
+    md::VR_Q1,
+    md::VR_Q2,
+    md::VR_Qv,
+    md::VR_Qts,
+    md::VR_Qtp,
+    md::VR_Ql,
+    md::VR_Qrv,
+];
+
+pub fn instantiate(host: &Host, ty: fmi2Type) -> fmi2Component {
+    let name = CString::new("me-test").unwrap();
+    let guid = CString::new(md::GUID).unwrap();
+    unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            ty,
+            guid.as_ptr(),
+            c"file:///nowhere".as_ptr(),
+            &host.callbacks,
+            fmi2False,
+            fmi2False,
+        )
+    }
+}
+
+pub fn logged(host: &Host, status: i32, needle: &str) -> bool {
+    host.take()
+        .iter()
+        .any(|r| r.status == status && r.message.contains(needle))
+}
+
+pub fn set(c: fmi2Component, vr: u32, v: f64) -> fmi2Status {
+    unsafe { fmi2SetReal(c, &vr, 1, &v) }
+}
+
+pub fn get(c: fmi2Component, vr: u32) -> f64 {
+    let mut v = f64::NAN;
+    assert_eq!(unsafe { fmi2GetReal(c, &vr, 1, &mut v) }, OK, "get vr {vr}");
+    v
+}
+
+pub fn derivatives(c: fmi2Component) -> [f64; NX] {
+    let mut d = [f64::NAN; NX];
+    assert_eq!(unsafe { fmi2GetDerivatives(c, d.as_mut_ptr(), NX) }, OK);
+    d
+}
+
+pub fn states(c: fmi2Component) -> [f64; NX] {
+    let mut x = [f64::NAN; NX];
+    assert_eq!(
+        unsafe { fmi2GetContinuousStates(c, x.as_mut_ptr(), NX) },
+        OK
+    );
+    x
+}
+
+pub fn set_states(c: fmi2Component, x: &[f64; NX]) -> fmi2Status {
+    unsafe { fmi2SetContinuousStates(c, x.as_ptr(), NX) }
+}
+
+pub fn nominals(c: fmi2Component) -> [f64; NX] {
+    let mut n = [f64::NAN; NX];
+    assert_eq!(
+        unsafe { fmi2GetNominalsOfContinuousStates(c, n.as_mut_ptr(), NX) },
+        OK
+    );
+    n
+}
+
+/// `dv_unknown` for `unknowns` along `dv_known` of `knowns`.
+pub fn dd(c: fmi2Component, unknowns: &[u32], knowns: &[u32], dv: &[f64]) -> Vec<f64> {
+    let mut out = vec![f64::NAN; unknowns.len()];
+    let st = unsafe {
+        fmi2GetDirectionalDerivative(
+            c,
+            unknowns.as_ptr(),
+            unknowns.len(),
+            knowns.as_ptr(),
+            knowns.len(),
+            dv.as_ptr(),
+            out.as_mut_ptr(),
+        )
+    };
+    assert_eq!(st, OK, "fmi2GetDirectionalDerivative");
+    out
+}
+
+/// A Model Exchange instance with `reals` set before initialisation, through
+/// initialisation and the (empty) event iteration into ContinuousTimeMode.
+pub fn me_running(host: &Host, reals: &[(u32, f64)], steady_init: bool) -> fmi2Component {
+    let c = instantiate(host, fmi2Type::fmi2ModelExchange);
+    assert!(!c.is_null(), "{:?}", host.take());
+    unsafe {
+        assert_eq!(
+            fmi2SetupExperiment(c, fmi2True, 1e-8, 0.0, fmi2False, 0.0),
+            OK
+        );
+        for &(vr, v) in reals {
+            assert_eq!(set(c, vr, v), OK);
+        }
+        let b = i32::from(steady_init);
+        assert_eq!(fmi2SetBoolean(c, &md::VR_steady_init, 1, &b), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        let mut ev = fmi2EventInfo::default();
+        assert_eq!(fmi2NewDiscreteStates(c, &mut ev), OK);
+        assert_eq!(ev.newDiscreteStatesNeeded, fmi2False);
+        assert_eq!(fmi2EnterContinuousTimeMode(c), OK);
+    }
+    c
+}
+
+/// The open, steady valve of the linearisation: DCV closed, relieving the
+/// default pump flow at its equilibrium (steady_init).
+pub fn open_steady(host: &Host) -> fmi2Component {
+    me_running(host, &[], true)
+}

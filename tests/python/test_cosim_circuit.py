@@ -1,0 +1,141 @@
+"""The valve in a circuit, three ways (issue 6, item 2; docs/PUMP.md sections 4-6):
+(c) the monolithic reference (`circuit` binary: valve + pump in one Rodas4<9>), against
+(a) the fmpy Jacobi master examples/cosim_jacobi.py and (b) libcosim (examples/cosim_osp.py).
+
+Tolerance, derived from the coupling step h = 1e-4 s. A Jacobi master hands each FMU the
+other's output at t_k, held over [t_k, t_k + h]: a held signal lags the true one by h/2 on
+average and by at most h, the two couplings make a loop lag of h, and to first order the
+co-simulated trajectory is the reference shifted by at most ~h in time. So
+    |P_cosim - P_ref| <= h max|dP/dt|,   |Q_cosim - Q_ref| <= h max|dQ/dt|,
+the maxima taken over the reference run (its CSV has the exact derivatives dPdt, dQdt):
+0.95 bar and 6.7e-6 m3/s (0.40 L/min) for C1, where the Rust Jacobi of the same algorithm
+measures 0.62 bar and 5.2e-6 m3/s (pump_circuit/tests/circuit.rs). The integrators' own
+error (rtol 1e-6: ~13 Pa on 130 bar) is negligible against it.
+
+(b) libcosim gives no input derivatives: av is held over each step, so it is compared with
+the reference run with av held on the same grid (`circuit --hold`), the same bound applying.
+Tests that need pump_circuit.fmu are skipped until phase 2 of issue 6 packages it; the master
+is exercised now with a Python stand-in for the pump, against the Rust Jacobi (same
+algorithm: agreement to the integrator tolerance, rtol max|P| = 13 Pa).
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+
+import cosim_jacobi  # noqa: E402
+
+CIRCUIT = ROOT / "target" / "release" / "circuit"
+PUMP_FMU = ROOT / "target" / "fmu" / "pump_circuit.fmu"
+H = 1e-4
+needs_pump_fmu = pytest.mark.skipif(not PUMP_FMU.is_file(), reason=f"{PUMP_FMU} not built yet (issue 6 phase 2)")
+
+
+def run_circuit(tmp, *args):
+    if not CIRCUIT.exists():
+        pytest.fail(f"{CIRCUIT} is missing: cargo build --release -p pump_circuit --bin circuit", pytrace=False)
+    csv = tmp / ("circuit" + "_".join(a.strip("-") for a in args) + ".csv")
+    out = subprocess.run([str(CIRCUIT), "--csv", str(csv), *args], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    return np.genfromtxt(csv, delimiter=",", names=True)
+
+
+@pytest.fixture(scope="module")
+def ref(tmp_path_factory):
+    """(c) with the DCV ramps followed exactly."""
+    return run_circuit(tmp_path_factory.mktemp("circuit"))
+
+
+@pytest.fixture(scope="module")
+def ref_hold(tmp_path_factory):
+    """(c) with av held over each 1e-4 s step (what libcosim gives the valve)."""
+    return run_circuit(tmp_path_factory.mktemp("circuit"), "--hold")
+
+
+@pytest.fixture(scope="module")
+def rust_jacobi(tmp_path_factory):
+    return run_circuit(tmp_path_factory.mktemp("circuit"), "--jacobi", "1e-4")
+
+
+def bounds(ref):
+    return H * np.max(np.abs(ref["dPdt"])), H * np.max(np.abs(ref["dQdt"]))
+
+
+def compare(ref, co, skip_first=False):
+    """max |P - P_ref|, max |Q - Q_ref| at the common grid points, and the bounds."""
+    k = slice(1, None) if skip_first else slice(None)
+    assert np.allclose(co["time"][k], ref["t"][k], atol=1e-9)
+    eP = np.max(np.abs(co["P"][k] - ref["P"][k]))
+    eQ = np.max(np.abs(co["Q"][k] - ref["Q"][k]))
+    bP, bQ = bounds(ref)
+    print(f"max |dP| = {eP / 1e5:.4f} bar (bound {bP / 1e5:.4f}), max |dQ| = {eQ:.3e} (bound {bQ:.3e}) m3/s")
+    return eP, eQ, bP, bQ
+
+
+def test_reference_figures(ref):
+    """The reference itself: the relief pressure at the delivered flow, the DCV-open pressure."""
+    t = ref["t"]
+    i9, i1 = int(round(0.9 / H)), int(round(0.1 / H))
+    assert abs(ref["P"][i9] - 114.41e5) < 0.1e5, ref["P"][i9]
+    assert abs(ref["P"][i1] - 7.045e5) < 0.01e5, ref["P"][i1]
+    assert abs(ref["Q"][i9] - ref["Qrv"][i9]) < 1e-4 * ref["Q"][i9]
+    assert t[-1] == pytest.approx(1.5)
+
+
+def test_jacobi_master_with_standin_pump_matches_rust_jacobi_and_reference(fmu_path, ref, rust_jacobi):
+    """(a) with the valve FMU and the Python stand-in pump: the Rust Jacobi (same exchange) to
+    the integrators' tolerance, and the reference within the derived coupling bound."""
+    co = cosim_jacobi.run_jacobi(fmu_path, cosim_jacobi.PumpStandIn(), h=H)
+    dP = np.max(np.abs(co["P"] - rust_jacobi["P"]))
+    print(f"fmpy Jacobi (stand-in pump) vs Rust Jacobi: max |dP| = {dP:.4f} Pa")
+    assert dP < 1e-6 * np.max(np.abs(rust_jacobi["P"])), dP
+    eP, eQ, bP, bQ = compare(ref, co)
+    assert eP < bP and eQ < bQ
+
+
+@needs_pump_fmu
+def test_jacobi_master_with_pump_fmu_matches_reference(fmu_path, ref):
+    """(a) with both FMUs."""
+    co = cosim_jacobi.run_jacobi(fmu_path, PUMP_FMU, h=H)
+    eP, eQ, bP, bQ = compare(ref, co)
+    assert eP < bP and eQ < bQ
+
+
+@needs_pump_fmu
+def test_libcosim_matches_reference_with_held_av(fmu_path, ref_hold):
+    """(b) through OspSystemStructure.xml; libcosim holds av, so the reference holds it too."""
+    pytest.importorskip("libcosimpy")
+    import cosim_osp
+
+    co = cosim_osp.run_osp(ROOT / "examples" / "cosim_osp" / "OspSystemStructure.xml", t_end=1.5)
+    eP, eQ, bP, bQ = compare(ref_hold, co, skip_first=True)
+    assert eP < bP and eQ < bQ
+
+
+def test_libcosim_runner_drives_the_valve_alone(fmu_path, tmp_path):
+    """The OSP runner's mechanics (config, override of av, observer) on the valve FMU alone
+    at Qp = 30 L/min: S1 with av held over 1e-4 s steps; open and settled pressures of
+    MODEL.md section 9 (7.07 and 114.6 bar) within 0.5 %."""
+    pytest.importorskip("libcosimpy")
+    import cosim_osp
+
+    xml = (ROOT / "examples" / "cosim_osp" / "OspSystemStructure.xml").read_text()
+    start, end = xml.index('<Simulator name="pump"'), xml.index("</Simulators>")
+    xml = xml[:start] + xml[end:]
+    xml = xml[: xml.index("<Connections>")] + xml[xml.index("</Connections>") + len("</Connections>"):]
+    xml = xml.replace("../../target/fmu/pilot_valve.fmu", Path(fmu_path).as_posix())
+    xml = xml.replace('variable="Qp"><Real value="0.0"', 'variable="Qp"><Real value="5e-4"')
+    (tmp_path / "OspSystemStructure.xml").write_text(xml)
+    rec = {c: sv for c, sv in cosim_osp.RECORD.items() if sv[0] == "valve"}
+    d = cosim_osp.run_osp(tmp_path / "OspSystemStructure.xml", t_end=1.0, record=rec)
+    P = d["P"]
+    assert abs(P[int(round(0.1 / H))] - 7.07e5) < 0.005 * 7.07e5
+    assert abs(P[int(round(0.9 / H))] - 114.6e5) < 0.005 * 114.6e5

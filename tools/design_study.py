@@ -1,0 +1,367 @@
+#!/usr/bin/env python3
+"""Design study: sweep MODEL.md parameters of pilot_valve.fmu over scenario S1, in parallel (Dask).
+
+Each run is S1 (MODEL.md section 9) through fmpy's simulate_fmu on the packaged FMU, with the S1
+input table and set_input_derivatives=True (the DCV ramps followed exactly inside each step),
+output interval 1e-3 s. Runs are spread over a dask.distributed cluster: a LocalCluster with
+one single-threaded worker per core by default, or an existing scheduler (--scheduler
+tcp://host:port; the FMU is sent to the workers, nothing needs to be installed there but the
+Python packages). The per-run figures (tools/figures.py) go to a table, one row per run, and a
+failed run (a rejected parameter -> fmi2Error, an integration failure, a timeout) is a row with
+status "error" and the error text, never dropped.
+
+    python tools/design_study.py --grid yo=1e-3:4e-3:4
+    python tools/design_study.py --lhs 200 --range d1=0.6e-3:1.4e-3 --range d2=0.5e-3:1.1e-3 --seed 1
+    python tools/design_study.py --grid yo=1e-3,2e-3 --grid V2=1e-6:4e-6:3 --set cy=10 --out study/
+
+Grid: NAME=LO:HI:N (N points, linspace) or NAME=V1,V2,...; several --grid make the full
+product. LHS: --lhs N with one --range NAME=LO:HI per dimension (one stratified sample per
+1/N of each range, strata permuted independently, seeded by --seed). --set NAME=VALUE fixes
+a parameter in every run.
+
+Writes OUT/design_study.csv (and .parquet when pyarrow is installed) and OUT/<figure>.png:
+each figure against each swept parameter (failed runs marked on the axis).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import hashlib
+import itertools
+import math
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+
+import figures  # noqa: E402
+
+FMU = ROOT / "target" / "fmu" / "pilot_valve.fmu"
+OUTPUT_INTERVAL = 1e-3
+T_END = 1.5
+
+
+# ---------------------------------------------------------------- sampling plans
+
+def parse_grid(spec: str):
+    """'yo=1e-3:4e-3:4' -> ('yo', [1e-3, 2e-3, 3e-3, 4e-3]); 'yo=1e-3,2e-3' -> list."""
+    name, _, vals = spec.partition("=")
+    if not name or not vals:
+        raise ValueError(f"--grid {spec}: expected NAME=LO:HI:N or NAME=V1,V2,...")
+    if ":" in vals:
+        parts = vals.split(":")
+        if len(parts) != 3:
+            raise ValueError(f"--grid {spec}: expected NAME=LO:HI:N")
+        lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
+        if n < 1:
+            raise ValueError(f"--grid {spec}: N must be >= 1")
+        return name.strip(), list(np.linspace(lo, hi, n)) if n > 1 else [lo]
+    return name.strip(), [float(v) for v in vals.split(",")]
+
+
+def parse_range(spec: str):
+    """'d1=0.6e-3:1.4e-3' -> ('d1', 0.6e-3, 1.4e-3)."""
+    name, _, vals = spec.partition("=")
+    parts = vals.split(":")
+    if not name or len(parts) != 2:
+        raise ValueError(f"--range {spec}: expected NAME=LO:HI")
+    return name.strip(), float(parts[0]), float(parts[1])
+
+
+def grid_plan(grids):
+    """The full product of the grids: a list of {name: value}."""
+    names = [g[0] for g in grids]
+    return [dict(zip(names, combo)) for combo in itertools.product(*(g[1] for g in grids))]
+
+
+def lhs_plan(n: int, ranges, seed: int):
+    """Latin hypercube of n points over ranges [(name, lo, hi)], numpy Generator(seed)."""
+    rng = np.random.default_rng(seed)
+    cols = {}
+    for name, lo, hi in ranges:
+        u = (rng.permutation(n) + rng.random(n)) / n
+        cols[name] = lo + u * (hi - lo)
+    return [{name: float(cols[name][i]) for name, _, _ in ranges} for i in range(n)]
+
+
+# ---------------------------------------------------------------- one run (on a worker)
+
+_WORKER: dict = {}  # per worker process: content hash -> (unzipdir, model description, instance)
+_MESSAGES: list = []  # FMU log messages (warning and worse) of the current run
+
+
+def _log(component, instance, status, category, message):
+    if status >= 2:  # warning, discard, error, fatal
+        _MESSAGES.append((message or b"").decode("utf-8", "replace"))
+
+
+def _instance(fmu_bytes: bytes):
+    """The worker's FMU: extracted, its model description read and one instance created
+    once per worker process (keyed by content hash), reset before every run.
+
+    One long-lived instance is also what keeps a failed run harmless: fmpy's simulate_fmu
+    neither frees nor terminates an instance it created when a call fails, and the library
+    is unloaded under it when the Python object is collected (a crashed worker in tests)."""
+    key = hashlib.sha256(fmu_bytes).hexdigest()[:16]
+    w = _WORKER.get(key)
+    if w is None:
+        import io
+        import zipfile
+
+        from fmpy import instantiate_fmu, read_model_description
+
+        d = os.path.join(tempfile.gettempdir(), f"design_study_{os.getpid()}_{key}")
+        if not os.path.isdir(d):
+            with zipfile.ZipFile(io.BytesIO(fmu_bytes)) as z:
+                z.extractall(d)
+        md = read_model_description(d)
+        fmu = instantiate_fmu(d, md, fmi_type="CoSimulation", logger=_log)
+        w = _WORKER[key] = (d, md, fmu)
+    return w
+
+
+def _drop_instance(fmu_bytes: bytes):
+    key = hashlib.sha256(fmu_bytes).hexdigest()[:16]
+    w = _WORKER.pop(key, None)
+    if w is not None:
+        try:
+            w[2].freeInstance()
+        except Exception:  # noqa: BLE001
+            pass
+
+
+def run_one(run_id: int, fmu_bytes: bytes, params: dict, fixed: dict, output_interval=OUTPUT_INTERVAL,
+            t_end=T_END, paths=(str(HERE), str(ROOT / "tests" / "python"))) -> dict:
+    """S1 with the parameters `fixed` + `params`; the row of the table. Never raises."""
+    for p in paths:
+        if p not in sys.path:
+            sys.path.insert(0, p)
+    import figures as fig  # on a worker: the module shipped with the task or on the path
+
+    row = {"run": run_id, **params, "status": "ok", "error": ""}
+    row.update({f: float("nan") for f in fig.FIGURES})
+    row["chatter"] = None
+    _MESSAGES.clear()
+    t0 = time.perf_counter()
+    try:
+        from fmpy import simulate_fmu
+
+        d, md, fmu = _instance(fmu_bytes)
+        fmu.reset()
+        res = simulate_fmu(
+            d,
+            model_description=md,
+            fmu_instance=fmu,
+            start_time=0.0,
+            stop_time=t_end,
+            output_interval=output_interval,
+            start_values={**fixed, **params},
+            input=fig.s1_input(),
+            set_input_derivatives=True,
+            output=fig.OUTPUTS,
+        )
+        row.update(fig.design_figures(res))
+    except Exception as e:  # noqa: BLE001 - every failure is a row
+        row["status"] = "error"
+        text = f"{type(e).__name__}: {e}"
+        if _MESSAGES:
+            text += " | FMU: " + " | ".join(_MESSAGES[-3:])
+        row["error"] = text
+        try:
+            fmu.reset()
+        except Exception:  # noqa: BLE001 - a fresh instance next time
+            _drop_instance(fmu_bytes)
+    row["wall_s"] = time.perf_counter() - t0
+    return row
+
+
+# ---------------------------------------------------------------- the sweep
+
+def parameter_names(fmu_path) -> set:
+    from fmpy import read_model_description
+
+    md = read_model_description(str(fmu_path))
+    return {v.name for v in md.modelVariables if v.causality == "parameter"}
+
+
+def sweep(plan, fmu=FMU, fixed=None, scheduler=None, n_workers=None, progress=True,
+          output_interval=OUTPUT_INTERVAL, t_end=T_END):
+    """Run every point of `plan` (list of {name: value}); returns the rows in plan order."""
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    import cloudpickle
+
+    # ship run_one by value, so workers need not import this file (tests import it as a module)
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    fixed = dict(fixed or {})
+    fmu_bytes = Path(fmu).read_bytes()
+    cluster = None
+    if scheduler:
+        client = Client(scheduler)
+        client.upload_file(str(HERE / "figures.py"))
+        client.upload_file(str(ROOT / "tests" / "python" / "util.py"))
+    else:
+        n_workers = n_workers or os.cpu_count() or 1
+        cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None)
+        client = Client(cluster)
+    try:
+        fut_fmu = client.scatter(fmu_bytes, broadcast=True)
+        futures = [client.submit(run_one, i, fut_fmu, p, fixed, output_interval, t_end, pure=False)
+                   for i, p in enumerate(plan)]
+        rows = [None] * len(plan)
+        bar = None
+        if progress:
+            try:
+                from tqdm import tqdm
+
+                bar = tqdm(total=len(plan), desc="S1 runs", unit="run", file=sys.stderr)
+            except ImportError:
+                pass
+        for f in as_completed(futures):
+            try:
+                r = f.result()
+            except Exception as e:  # a worker died: still a row
+                i = futures.index(f)
+                r = {"run": i, **plan[i], "status": "error", "error": f"worker: {type(e).__name__}: {e}"}
+            rows[r["run"]] = r
+            if bar:
+                bar.update(1)
+        if bar:
+            bar.close()
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    return rows
+
+
+def columns(rows, swept):
+    cols = ["run", *swept, "status", *figures.FIGURES, "wall_s", "error"]
+    extra = sorted({k for r in rows for k in r} - set(cols))
+    return cols[:-1] + extra + ["error"]
+
+
+def write_table(rows, swept, out: Path):
+    out.mkdir(parents=True, exist_ok=True)
+    cols = columns(rows, swept)
+    csv_path = out / "design_study.csv"
+    with open(csv_path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=cols, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({c: r.get(c, "") for c in cols})
+    written = [csv_path]
+    try:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        table = pa.Table.from_pylist([{c: r.get(c) for c in cols} for r in rows])
+        pq.write_table(table, out / "design_study.parquet")
+        written.append(out / "design_study.parquet")
+    except ImportError:
+        pass
+    return written
+
+
+UNITS = {"p_crack": ("bar", 1e-5), "p_rated": ("bar", 1e-5), "override": ("bar", 1e-5),
+         "p_peak": ("bar", 1e-5), "overshoot": ("%", 100.0), "t_settle": ("ms", 1e3),
+         "y_mean": ("mm", 1e3), "y_std": ("mm", 1e3), "y_crossings": ("", 1.0), "chatter": ("", 1.0)}
+
+
+def plot_figures(rows, swept, out: Path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ok = [r for r in rows if r.get("status") == "ok"]
+    bad = [r for r in rows if r.get("status") != "ok"]
+    paths = []
+    for f in figures.FIGURES:
+        unit, scale = UNITS.get(f, ("", 1.0))
+        fig, axes = plt.subplots(1, len(swept), figsize=(4.2 * len(swept), 3.4), squeeze=False)
+        for ax, p in zip(axes[0], swept):
+            x = np.array([r[p] for r in ok], dtype=float)
+            y = np.array([float(r[f]) for r in ok], dtype=float) * scale
+            ax.plot(x, y, "o", ms=4)
+            if bad:
+                xb = [r[p] for r in bad if p in r]
+                ax.plot(xb, [np.nanmin(y) if y.size and np.isfinite(y).any() else 0.0] * len(xb), "rx",
+                        label=f"failed ({len(bad)})")
+                ax.legend(fontsize=8)
+            ax.set_xlabel(p)
+            ax.set_ylabel(f"{f} [{unit}]" if unit else f)
+            ax.grid(alpha=0.3)
+        fig.tight_layout()
+        path = out / f"{f}.png"
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        paths.append(path)
+    return paths
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    ap.add_argument("--grid", action="append", default=[], help="NAME=LO:HI:N or NAME=V1,V2,...")
+    ap.add_argument("--lhs", type=int, help="number of Latin hypercube samples")
+    ap.add_argument("--range", action="append", default=[], dest="ranges", help="NAME=LO:HI (with --lhs)")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--set", action="append", default=[], dest="fixed", help="NAME=VALUE in every run")
+    ap.add_argument("--fmu", default=str(FMU))
+    ap.add_argument("--scheduler", help="address of a dask scheduler (default: a LocalCluster)")
+    ap.add_argument("--workers", type=int, help="LocalCluster workers (default: cores)")
+    ap.add_argument("--output-interval", type=float, default=OUTPUT_INTERVAL)
+    ap.add_argument("--out", default="design_study")
+    ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--no-progress", action="store_true")
+    a = ap.parse_args(argv)
+
+    if bool(a.grid) == bool(a.lhs):
+        ap.error("give either --grid ... or --lhs N --range ...")
+    if not Path(a.fmu).is_file():
+        ap.error(f"{a.fmu} is missing: cargo run --release -p fmu-packaging")
+    if a.lhs:
+        ranges = [parse_range(r) for r in a.ranges]
+        if not ranges:
+            ap.error("--lhs needs at least one --range NAME=LO:HI")
+        plan = lhs_plan(a.lhs, ranges, a.seed)
+        swept = [r[0] for r in ranges]
+    else:
+        grids = [parse_grid(g) for g in a.grid]
+        plan = grid_plan(grids)
+        swept = [g[0] for g in grids]
+    fixed = {}
+    for kv in a.fixed:
+        k, _, v = kv.partition("=")
+        fixed[k.strip()] = float(v)
+    known = parameter_names(a.fmu)
+    unknown = [n for n in [*swept, *fixed] if n not in known]
+    if unknown:
+        ap.error(f"not parameters of the FMU: {', '.join(unknown)}")
+
+    t0 = time.perf_counter()
+    rows = sweep(plan, a.fmu, fixed, a.scheduler, a.workers, not a.no_progress, a.output_interval)
+    el = time.perf_counter() - t0
+    out = Path(a.out)
+    written = write_table(rows, swept, out)
+    if not a.no_plots:
+        written += plot_figures(rows, swept, out)
+    n_bad = sum(r["status"] != "ok" for r in rows)
+    print(f"{len(rows)} runs ({n_bad} failed) in {el:.1f} s: {len(rows) / el:.2f} runs/s")
+    for p in written:
+        print(f"wrote {p}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
