@@ -11,7 +11,8 @@ use std::hint::black_box;
 /// S1 with communication step `dt`; returns the final P and the valve for its stats.
 fn run_s1(dt: f64) -> (f64, ValveSim) {
     let n = (scenario::S1_END / dt).round() as usize;
-    let mut sim = ValveSim::new(Params::default(), scenario::s1_inputs(0.0), 0.0, 1e-6).expect("sim");
+    let mut sim =
+        ValveSim::new(Params::default(), scenario::s1_inputs(0.0), 0.0, 1e-6).expect("sim");
     for k in 0..n {
         let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
         scenario::apply_inputs(&mut sim, &scenario::s1_inputs, t0, t1, InputMode::Ramp);
@@ -45,8 +46,12 @@ fn bench(c: &mut Criterion) {
     }
     let mut g = c.benchmark_group("s1");
     g.sample_size(20);
-    g.bench_function("advance_to per 1 ms", |b| b.iter(|| black_box(run_s1(1e-3).0)));
-    g.bench_function("advance_to per 1e-5 s", |b| b.iter(|| black_box(run_s1(1e-5).0)));
+    g.bench_function("advance_to per 1 ms", |b| {
+        b.iter(|| black_box(run_s1(1e-3).0))
+    });
+    g.bench_function("advance_to per 1e-5 s", |b| {
+        b.iter(|| black_box(run_s1(1e-5).0))
+    });
     g.finish();
 }
 

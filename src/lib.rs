@@ -14,8 +14,8 @@
 
 pub mod dual;
 pub mod model;
-pub mod solver;
 pub mod scenario;
 pub mod simulator;
+pub mod solver;
 pub use fmi2_layer as fmi2;
 pub mod fmu;

@@ -35,8 +35,15 @@ impl InputRamp {
     fn at(&self, t: f64) -> (Inputs, Inputs) {
         let dt = t - self.t_base;
         let av = self.base.av + self.slope.av * dt;
-        let u = Inputs { av: av.max(0.0), Qp: self.base.Qp + self.slope.Qp * dt, Pt: self.base.Pt + self.slope.Pt * dt };
-        let du = Inputs { av: if av > 0.0 { self.slope.av } else { 0.0 }, ..self.slope };
+        let u = Inputs {
+            av: av.max(0.0),
+            Qp: self.base.Qp + self.slope.Qp * dt,
+            Pt: self.base.Pt + self.slope.Pt * dt,
+        };
+        let du = Inputs {
+            av: if av > 0.0 { self.slope.av } else { 0.0 },
+            ..self.slope
+        };
         (u, du)
     }
 }
@@ -60,6 +67,19 @@ impl OdeSystem<N_STATES> for ValveOde<'_> {
         let jac = model::jacobian(self.params, y, &u);
         let du = SVector::<f64, 3>::from(du.to_array());
         (jac.dfdx, jac.dfdu * du)
+    }
+
+    /// One dual-number pass gives `f` as its real part: saves an `f` call per step.
+    #[inline]
+    fn rhs_and_jacobian(
+        &self,
+        t: f64,
+        y: &State,
+    ) -> (State, SMatrix<f64, N_STATES, N_STATES>, State) {
+        let (u, du) = self.ramp.at(t);
+        let jac = model::jacobian(self.params, y, &u);
+        let du = SVector::<f64, 3>::from(du.to_array());
+        (jac.f, jac.dfdx, jac.dfdu * du)
     }
 }
 
@@ -93,7 +113,9 @@ pub struct ValveSim {
 
 fn options(rtol: f64) -> Result<SolverOptions<N_STATES>, SolverError> {
     if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) {
-        return Err(SolverError::InvalidInput(format!("tolerance {rtol} must be in (0, 1)")));
+        return Err(SolverError::InvalidInput(format!(
+            "tolerance {rtol} must be in (0, 1)"
+        )));
     }
     let rtol = rtol.max(MIN_RTOL);
     let mut opts = SolverOptions::new(SVector::from(NOMINAL) * rtol);
@@ -109,10 +131,28 @@ impl ValveSim {
     }
 
     /// A valve at state `x0` at `t0` with tolerance `rtol`.
-    pub fn with_state(params: Params, inputs: Inputs, t0: f64, x0: State, rtol: f64) -> Result<Self, SolverError> {
+    pub fn with_state(
+        params: Params,
+        inputs: Inputs,
+        t0: f64,
+        x0: State,
+        rtol: f64,
+    ) -> Result<Self, SolverError> {
         let solver = Rodas4::new(t0, x0, options(rtol)?)?;
-        let ramp = InputRamp { base: inputs, slope: Inputs { av: 0.0, Qp: 0.0, Pt: 0.0 }, t_base: t0 };
-        Ok(Self { params, ramp, solver })
+        let ramp = InputRamp {
+            base: inputs,
+            slope: Inputs {
+                av: 0.0,
+                Qp: 0.0,
+                Pt: 0.0,
+            },
+            t_base: t0,
+        };
+        Ok(Self {
+            params,
+            ramp,
+            solver,
+        })
     }
 
     /// Current time [s].
@@ -164,10 +204,22 @@ impl ValveSim {
     /// integrator restarts only if a value jumped.
     pub fn set_inputs(&mut self, u: Inputs) {
         let now = self.inputs();
-        let jumped = [(now.av, u.av, 1e-6), (now.Qp, u.Qp, 1e-4), (now.Pt, u.Pt, 1e5)]
-            .iter()
-            .any(|&(a, b, scale)| (a - b).abs() > JUMP_TOL * (scale + a.abs().max(b.abs())));
-        self.ramp = InputRamp { base: u, slope: Inputs { av: 0.0, Qp: 0.0, Pt: 0.0 }, t_base: self.t() };
+        let jumped = [
+            (now.av, u.av, 1e-6),
+            (now.Qp, u.Qp, 1e-4),
+            (now.Pt, u.Pt, 1e5),
+        ]
+        .iter()
+        .any(|&(a, b, scale)| (a - b).abs() > JUMP_TOL * (scale + a.abs().max(b.abs())));
+        self.ramp = InputRamp {
+            base: u,
+            slope: Inputs {
+                av: 0.0,
+                Qp: 0.0,
+                Pt: 0.0,
+            },
+            t_base: self.t(),
+        };
         if jumped {
             self.solver.restart();
         }
@@ -177,7 +229,11 @@ impl ValveSim {
     /// `av` clamped at 0 (fmi2SetRealInputDerivatives).
     pub fn set_input_slopes(&mut self, du: Inputs) {
         let base = self.inputs();
-        self.ramp = InputRamp { base, slope: du, t_base: self.t() };
+        self.ramp = InputRamp {
+            base,
+            slope: du,
+            t_base: self.t(),
+        };
     }
 
     /// The outputs (all flows) at the current time.
@@ -204,20 +260,31 @@ impl ValveSim {
     /// Replace the state by the equilibrium for the current inputs (MODEL.md 8,
     /// `steady_init`), starting Newton from the current state.
     pub fn steady_init(&mut self) -> Result<(), InitError> {
-        let x = model::steady_init(&self.params, &self.inputs(), self.state()).map_err(InitError::Steady)?;
+        let x = model::steady_init(&self.params, &self.inputs(), self.state())
+            .map_err(InitError::Steady)?;
         self.set_state(x).map_err(InitError::Solver)
     }
 
     /// Integrate to exactly `t_end`. On error the valve stays at the last accepted
     /// step (`t()` tells where).
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
-        let ode = ValveOde { params: &self.params, ramp: self.ramp };
+        let ode = ValveOde {
+            params: &self.params,
+            ramp: self.ramp,
+        };
         self.solver.advance_to(&ode, t_end)
     }
 
     /// Like [`Self::advance_to`], calling `on_step(t, x)` after every accepted step.
-    pub fn advance_to_with<F: FnMut(f64, &State)>(&mut self, t_end: f64, on_step: F) -> Result<(), SolverError> {
-        let ode = ValveOde { params: &self.params, ramp: self.ramp };
+    pub fn advance_to_with<F: FnMut(f64, &State)>(
+        &mut self,
+        t_end: f64,
+        on_step: F,
+    ) -> Result<(), SolverError> {
+        let ode = ValveOde {
+            params: &self.params,
+            ramp: self.ramp,
+        };
         self.solver.advance_to_with(&ode, t_end, on_step)
     }
 

@@ -18,7 +18,16 @@ const T_END: f64 = 0.3;
 fn eight_threads_equal_serial_runs_bit_for_bit() {
     let api = api();
     let serial: Vec<Vec<f64>> = (0..8)
-        .map(|i| run_s1(&api, &Host::new(), &format!("serial{i}"), &spec(i), H, T_END))
+        .map(|i| {
+            run_s1(
+                &api,
+                &Host::new(),
+                &format!("serial{i}"),
+                &spec(i),
+                H,
+                T_END,
+            )
+        })
         .collect();
     let barrier = std::sync::Arc::new(std::sync::Barrier::new(8));
     let parallel: Vec<Vec<f64>> = std::thread::scope(|s| {
@@ -37,13 +46,20 @@ fn eight_threads_equal_serial_runs_bit_for_bit() {
     for i in 0..8 {
         assert_eq!(serial[i].len(), parallel[i].len());
         for (k, (a, b)) in serial[i].iter().zip(&parallel[i]).enumerate() {
-            assert_eq!(a.to_bits(), b.to_bits(), "instance {i}, point {k}: {a} vs {b}");
+            assert_eq!(
+                a.to_bits(),
+                b.to_bits(),
+                "instance {i}, point {k}: {a} vs {b}"
+            );
         }
     }
     // The instances really differ (yo moves the set pressure).
     assert_ne!(serial[0].last(), serial[4].last());
     println!(
         "8 threads: P(end) = {:?} bar",
-        serial.iter().map(|r| (r.last().unwrap() / 1e5 * 1000.0).round() / 1000.0).collect::<Vec<_>>()
+        serial
+            .iter()
+            .map(|r| (r.last().unwrap() / 1e5 * 1000.0).round() / 1000.0)
+            .collect::<Vec<_>>()
     );
 }

@@ -40,16 +40,17 @@ fn radau_s1(params: Params) -> Vec<(f64, [f64; 7])> {
         let grid: Vec<f64> = (k0 + 1..=k1).map(|k| k as f64 * 1e-3).collect();
         let sol = IVP::ode(&ode, w[0], w[1], y0)
             .t_eval(&grid)
-            .method(ImplicitRungeKutta::radau5().rtol(1e-10).atol(atol).max_steps(10_000_000))
+            .method(
+                ImplicitRungeKutta::radau5()
+                    .rtol(1e-10)
+                    .atol(atol)
+                    .max_steps(10_000_000),
+            )
             .solve()
             .unwrap_or_else(|e| panic!("Radau5 failed on [{}, {}]: {e:?}", w[0], w[1]));
         println!(
             "Radau5 on [{}, {}] s: {} accepted, {} rejected steps, {} f evals",
-            w[0],
-            w[1],
-            sol.steps.accepted,
-            sol.steps.rejected,
-            sol.evals.function
+            w[0], w[1], sol.steps.accepted, sol.steps.rejected, sol.evals.function
         );
         for (t, y) in sol.iter() {
             if *t > w[0] + 1e-9 {
@@ -66,7 +67,12 @@ fn rodas4_matches_radau5_on_s1() {
     let params = Params::default();
     let reference = radau_s1(params);
     assert_eq!(reference.len(), 1501, "Radau5 grid points");
-    let spec = RunSpec { dt: 1e-3, t_end: 1.5, mode: InputMode::Ramp, rtol: 1e-6 };
+    let spec = RunSpec {
+        dt: 1e-3,
+        t_end: 1.5,
+        mode: InputMode::Ramp,
+        rtol: 1e-6,
+    };
     let ours = scenario::simulate(&params, scenario::s1_inputs, &spec).expect("S1 runs");
     assert_eq!(ours.samples.len(), 1501);
     let mut worst = [0.0f64; 7];
@@ -91,9 +97,19 @@ fn rodas4_matches_radau5_on_s1() {
         worst[idx::Y] * 1e6
     );
     for (i, name) in [(idx::P, "P"), (idx::P1, "P1"), (idx::P2, "P2")] {
-        assert!(worst[i] <= 0.01e5, "max |d{name}| = {} bar at t = {} s > 0.01 bar", worst[i] * 1e-5, worst_t[i]);
+        assert!(
+            worst[i] <= 0.01e5,
+            "max |d{name}| = {} bar at t = {} s > 0.01 bar",
+            worst[i] * 1e-5,
+            worst_t[i]
+        );
     }
     for (i, name) in [(idx::X, "x"), (idx::Y, "y")] {
-        assert!(worst[i] <= 0.05e-6, "max |d{name}| = {} um at t = {} s > 0.05 um", worst[i] * 1e6, worst_t[i]);
+        assert!(
+            worst[i] <= 0.05e-6,
+            "max |d{name}| = {} um at t = {} s > 0.05 um",
+            worst[i] * 1e6,
+            worst_t[i]
+        );
     }
 }

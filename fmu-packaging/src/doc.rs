@@ -241,9 +241,9 @@ Binary for <code>linux64</code> only.</p>
             }
         }
         Scenario::Missing(why) => {
-            let _ = write!(
+            let _ = writeln!(
                 h,
-                "<p class=\"note\">No scenario plots in this build: {}</p>\n",
+                "<p class=\"note\">No scenario plots in this build: {}</p>",
                 escape(why)
             );
         }

@@ -35,7 +35,7 @@ impl Table {
                 col.push(v);
             }
         }
-        if columns.first().map_or(true, |c| c.is_empty()) {
+        if columns.first().is_none_or(|c| c.is_empty()) {
             return Err("CSV has a header but no rows".into());
         }
         Ok(Table { names, columns })
@@ -58,7 +58,10 @@ pub struct Series {
 
 /// Round tick positions covering [lo, hi] with about `n` intervals.
 pub fn ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    if !(hi > lo) || !lo.is_finite() || !hi.is_finite() {
+    if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater)
+        || !lo.is_finite()
+        || !hi.is_finite()
+    {
         return vec![lo];
     }
     let raw = (hi - lo) / n.max(1) as f64;
@@ -103,7 +106,7 @@ pub fn svg_line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series
             y1 = y1.max(y);
         }
     }
-    if !(x1 > x0) {
+    if x1.partial_cmp(&x0) != Some(std::cmp::Ordering::Greater) {
         x1 = x0 + 1.0;
     }
     let pad = 0.05 * (y1 - y0).max(1e-12);

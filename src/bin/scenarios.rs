@@ -26,7 +26,14 @@ struct Args {
 fn parse() -> Result<Args, String> {
     let mut it = std::env::args().skip(1);
     let scenario = it.next().ok_or("missing scenario")?;
-    let mut a = Args { scenario, csv: None, dt: None, rtol: 1e-6, hold: false, values: ParamValues::default() };
+    let mut a = Args {
+        scenario,
+        csv: None,
+        dt: None,
+        rtol: 1e-6,
+        hold: false,
+        values: ParamValues::default(),
+    };
     let num = |s: Option<String>, what: &str| -> Result<f64, String> {
         let s = s.ok_or(format!("{what} needs a value"))?;
         s.parse::<f64>().map_err(|e| format!("{what} {s}: {e}"))
@@ -39,7 +46,9 @@ fn parse() -> Result<Args, String> {
             "--hold" => a.hold = true,
             "--set" => {
                 let kv = it.next().ok_or("--set needs NAME=VALUE")?;
-                let (k, v) = kv.split_once('=').ok_or(format!("--set {kv}: expected NAME=VALUE"))?;
+                let (k, v) = kv
+                    .split_once('=')
+                    .ok_or(format!("--set {kv}: expected NAME=VALUE"))?;
                 let v = v.parse::<f64>().map_err(|e| format!("--set {kv}: {e}"))?;
                 a.values.set(k, v).map_err(|e| e.to_string())?;
             }
@@ -52,27 +61,44 @@ fn parse() -> Result<Args, String> {
 
 fn run(a: &Args) -> Result<(), String> {
     let params = Params::new(a.values).map_err(|e| e.to_string())?;
-    let mode = if a.hold { InputMode::Hold } else { InputMode::Ramp };
+    let mode = if a.hold {
+        InputMode::Hold
+    } else {
+        InputMode::Ramp
+    };
     let (schedule, t_end, dt_default): (fn(f64) -> _, f64, f64) = match a.scenario.as_str() {
         "s1" => (scenario::s1_inputs, scenario::S1_END, 1e-4),
         "s2" => (scenario::s2_inputs, scenario::S2_END, 1e-3),
         "s3" => (scenario::s3_inputs, scenario::S1_END, 1e-4),
         other => return Err(format!("unknown scenario {other}")),
     };
-    let spec = RunSpec { dt: a.dt.unwrap_or(dt_default), t_end, mode, rtol: a.rtol };
+    let spec = RunSpec {
+        dt: a.dt.unwrap_or(dt_default),
+        t_end,
+        mode,
+        rtol: a.rtol,
+    };
     let wall = std::time::Instant::now();
-    let traj = scenario::simulate(&params, schedule, &spec).map_err(|e| format!("integration failed: {e}"))?;
+    let traj = scenario::simulate(&params, schedule, &spec)
+        .map_err(|e| format!("integration failed: {e}"))?;
     let wall = wall.elapsed();
     if let Some(path) = &a.csv {
         let f = std::fs::File::create(path).map_err(|e| format!("{path}: {e}"))?;
-        scenario::write_csv(&traj, std::io::BufWriter::new(f)).map_err(|e| format!("{path}: {e}"))?;
+        scenario::write_csv(&traj, std::io::BufWriter::new(f))
+            .map_err(|e| format!("{path}: {e}"))?;
         println!("wrote {path} ({} rows)", traj.samples.len());
     }
     let bar = |p: f64| p * 1e-5;
     if a.scenario == "s2" {
         let f = scenario::s2_figures(&traj);
-        println!("cracking pressure       {:9.3} bar (pilot lift > 1 um)", bar(f.p_crack));
-        println!("cracking pressure       {:9.3} bar (relief flow > 1 % of 60 L/min)", bar(f.p_crack_flow));
+        println!(
+            "cracking pressure       {:9.3} bar (pilot lift > 1 um)",
+            bar(f.p_crack)
+        );
+        println!(
+            "cracking pressure       {:9.3} bar (relief flow > 1 % of 60 L/min)",
+            bar(f.p_crack_flow)
+        );
         println!("pressure at 60 L/min    {:9.3} bar", bar(f.p_rated));
         println!("override                {:9.3} bar", bar(f.override_));
         println!("P at 30 L/min rising    {:9.3} bar", bar(f.p_half_rising));
@@ -80,12 +106,28 @@ fn run(a: &Args) -> Result<(), String> {
     } else {
         let f = scenario::s1_figures(&traj);
         println!("P with DCV open         {:9.3} bar", bar(f.p_open));
-        println!("cracking pressure       {:9.3} bar (pilot lift > 1 um)", bar(f.p_crack));
-        println!("peak pressure           {:9.3} bar at t = {:.4} s", bar(f.p_peak), f.t_peak);
+        println!(
+            "cracking pressure       {:9.3} bar (pilot lift > 1 um)",
+            bar(f.p_crack)
+        );
+        println!(
+            "peak pressure           {:9.3} bar at t = {:.4} s",
+            bar(f.p_peak),
+            f.t_peak
+        );
         println!("overshoot               {:9.2} %", 100.0 * f.overshoot);
         println!("2 % settling time       {:9.4} s", f.t_settle);
-        println!("steady P, P1, P2        {:9.3} {:.3} {:.3} bar", bar(f.P), bar(f.P1), bar(f.P2));
-        println!("steady x, y             {:9.4} {:.4} mm", f.x * 1e3, f.y * 1e3);
+        println!(
+            "steady P, P1, P2        {:9.3} {:.3} {:.3} bar",
+            bar(f.P),
+            bar(f.P1),
+            bar(f.P2)
+        );
+        println!(
+            "steady x, y             {:9.4} {:.4} mm",
+            f.x * 1e3,
+            f.y * 1e3
+        );
         println!("P at 1.5 s              {:9.3} bar", bar(f.p_end));
     }
     let s = traj.stats;

@@ -45,6 +45,19 @@ pub struct Valve {
     model_exchange: bool,
     /// The Model Exchange run, after initialisation.
     me_run: Option<MeRun>,
+    /// The last `steady_init` state computed before initialisation, with the parameters and
+    /// inputs it was computed for: fmi2GetReal in initialization mode with
+    /// `steady_init` would otherwise solve the equilibrium on every call.
+    #[serde(skip)]
+    initial_cache: std::cell::RefCell<Option<InitialCache>>,
+}
+
+/// An initial state (or the error finding it), and what it was computed from.
+#[derive(Clone, Debug)]
+struct InitialCache {
+    params: ParamValues,
+    inputs: Inputs,
+    state: Result<State, ModelError>,
 }
 
 /// The input field of `u` named `name` (MODEL.md 2).
@@ -172,12 +185,23 @@ impl Valve {
     /// or with `steady_init` the equilibrium found from it (MODEL.md 8).
     fn initial_state(&self, p: &Params) -> Result<State, ModelError> {
         let rest = rest_state(&self.inputs);
-        if self.steady_init {
-            model::steady_init(p, &self.inputs, &rest)
-                .map_err(|e| ModelError::error(format!("steady_init: {e}")))
-        } else {
-            Ok(rest)
+        if !self.steady_init {
+            return Ok(rest);
         }
+        let mut cache = self.initial_cache.borrow_mut();
+        if let Some(c) = cache.as_ref() {
+            if c.params == *p.values() && c.inputs == self.inputs {
+                return c.state.clone();
+            }
+        }
+        let state = model::steady_init(p, &self.inputs, &rest)
+            .map_err(|e| ModelError::error(format!("steady_init: {e}")));
+        *cache = Some(InitialCache {
+            params: *p.values(),
+            inputs: self.inputs,
+            state: state.clone(),
+        });
+        state
     }
 
     /// The state and flows now: of the simulation, or before initialisation
@@ -301,6 +325,7 @@ impl Fmi2Model for Valve {
             sim: None,
             model_exchange: false,
             me_run: None,
+            initial_cache: std::cell::RefCell::new(None),
         }
     }
 

@@ -52,7 +52,10 @@ pub fn s1_figures(traj: &Trajectory) -> S1Figures {
     let p_ss = p(fin);
     let window = || s.iter().filter(|x| x.t > 0.1 && x.t <= 0.9 + 1e-12);
     let peak = window().fold(at(s, 0.1), |m, x| if p(x) > p(m) { x } else { m });
-    let t_settle = window().filter(|x| (p(x) - p_ss).abs() > 0.02 * p_ss).map(|x| x.t).fold(0.1, f64::max);
+    let t_settle = window()
+        .filter(|x| (p(x) - p_ss).abs() > 0.02 * p_ss)
+        .map(|x| x.t)
+        .fold(0.1, f64::max);
     let crack = window().find(|x| x.x[idx::Y] > Y_CRACK);
     S1Figures {
         p_open: p(at(s, 0.1)),
@@ -96,7 +99,9 @@ pub fn s2_figures(traj: &Trajectory) -> S2Figures {
     let p = |x: &Sample| x.x[idx::P];
     let rising = || s.iter().take_while(|x| x.t <= 2.0);
     let p_crack = rising().find(|x| x.x[idx::Y] > Y_CRACK).map_or(f64::NAN, p);
-    let p_crack_flow = rising().find(|x| x.out.Qts + x.out.Qtp > CRACK_FRACTION * QP_S2_MAX).map_or(f64::NAN, p);
+    let p_crack_flow = rising()
+        .find(|x| x.out.Qts + x.out.Qtp > CRACK_FRACTION * QP_S2_MAX)
+        .map_or(f64::NAN, p);
     let p_rated = p(at(s, 2.0));
     S2Figures {
         p_crack,

@@ -44,22 +44,46 @@ pub const S2_END: f64 = 4.0;
 /// `ramp(t, 1.0, 1.02, 0, 2e-5)`; `Qp = 5e-4`, `Pt = 0`.
 #[must_use]
 pub fn s1_inputs(t: f64) -> Inputs {
-    let av = if t < 0.5 { ramp(t, 0.1, 0.12, AV_OPEN, 0.0) } else { ramp(t, 1.0, 1.02, 0.0, AV_OPEN) };
-    Inputs { av, Qp: QP_S1, Pt: 0.0 }
+    let av = if t < 0.5 {
+        ramp(t, 0.1, 0.12, AV_OPEN, 0.0)
+    } else {
+        ramp(t, 1.0, 1.02, 0.0, AV_OPEN)
+    };
+    Inputs {
+        av,
+        Qp: QP_S1,
+        Pt: 0.0,
+    }
 }
 
 /// S3 inputs at `t`: S1 with steps, `av` 2e-5 -> 0 at 0.1 s and 0 -> 2e-5 at 1.0 s.
 #[must_use]
 pub fn s3_inputs(t: f64) -> Inputs {
-    let av = if (0.1..1.0).contains(&t) { 0.0 } else { AV_OPEN };
-    Inputs { av, Qp: QP_S1, Pt: 0.0 }
+    let av = if (0.1..1.0).contains(&t) {
+        0.0
+    } else {
+        AV_OPEN
+    };
+    Inputs {
+        av,
+        Qp: QP_S1,
+        Pt: 0.0,
+    }
 }
 
 /// S2 inputs at `t`: DCV closed, `Qp` ramped 0 -> 60 L/min over 2 s and back over 2 s.
 #[must_use]
 pub fn s2_inputs(t: f64) -> Inputs {
-    let qp = if t < 2.0 { ramp(t, 0.0, 2.0, 0.0, QP_S2_MAX) } else { ramp(t, 2.0, 4.0, QP_S2_MAX, 0.0) };
-    Inputs { av: 0.0, Qp: qp, Pt: 0.0 }
+    let qp = if t < 2.0 {
+        ramp(t, 0.0, 2.0, 0.0, QP_S2_MAX)
+    } else {
+        ramp(t, 2.0, 4.0, QP_S2_MAX, 0.0)
+    };
+    Inputs {
+        av: 0.0,
+        Qp: qp,
+        Pt: 0.0,
+    }
 }
 
 /// How inputs behave between communication points.
@@ -116,7 +140,11 @@ pub fn n_steps(spec: &RunSpec) -> usize {
 /// `k * dt` (never accumulated). With [`InputMode::Ramp`] the inputs follow the
 /// straight line from `u(t_k)` to `u(t_{k+1})`, which is exact for the piecewise-linear
 /// schedules above whose breakpoints lie on the grid.
-pub fn simulate(params: &Params, schedule: impl Fn(f64) -> Inputs, spec: &RunSpec) -> Result<Trajectory, SolverError> {
+pub fn simulate(
+    params: &Params,
+    schedule: impl Fn(f64) -> Inputs,
+    spec: &RunSpec,
+) -> Result<Trajectory, SolverError> {
     let mut sim = ValveSim::new(*params, schedule(0.0), 0.0, spec.rtol)?;
     let n = n_steps(spec);
     let mut samples = Vec::with_capacity(n + 1);
@@ -127,22 +155,40 @@ pub fn simulate(params: &Params, schedule: impl Fn(f64) -> Inputs, spec: &RunSpe
         sim.advance_to(t1)?;
     }
     samples.push(sample(&sim));
-    Ok(Trajectory { samples, stats: sim.stats() })
+    Ok(Trajectory {
+        samples,
+        stats: sim.stats(),
+    })
 }
 
 /// Set the inputs of the step `[t0, t1]` as an FMI master would.
-pub fn apply_inputs(sim: &mut ValveSim, schedule: &impl Fn(f64) -> Inputs, t0: f64, t1: f64, mode: InputMode) {
+pub fn apply_inputs(
+    sim: &mut ValveSim,
+    schedule: &impl Fn(f64) -> Inputs,
+    t0: f64,
+    t1: f64,
+    mode: InputMode,
+) {
     let u0 = schedule(t0);
     sim.set_inputs(u0);
     if mode == InputMode::Ramp {
         let u1 = schedule(t1);
         let h = t1 - t0;
-        sim.set_input_slopes(Inputs { av: (u1.av - u0.av) / h, Qp: (u1.Qp - u0.Qp) / h, Pt: (u1.Pt - u0.Pt) / h });
+        sim.set_input_slopes(Inputs {
+            av: (u1.av - u0.av) / h,
+            Qp: (u1.Qp - u0.Qp) / h,
+            Pt: (u1.Pt - u0.Pt) / h,
+        });
     }
 }
 
 fn sample(sim: &ValveSim) -> Sample {
-    Sample { t: sim.t(), x: *sim.state(), u: sim.inputs(), out: sim.outputs() }
+    Sample {
+        t: sim.t(),
+        x: *sim.state(),
+        u: sim.inputs(),
+        out: sim.outputs(),
+    }
 }
 
 /// CSV column names, all SI.
@@ -154,7 +200,9 @@ pub fn write_csv(traj: &Trajectory, mut w: impl Write) -> std::io::Result<()> {
     for s in &traj.samples {
         let o = &s.out;
         write!(w, "{:e}", s.t)?;
-        for v in s.x.iter().chain(&[o.Q1, o.Q2, o.Qv, o.Qts, o.Qtp, o.Ql, o.Qrv, s.u.av, s.u.Qp, s.u.Pt]) {
+        for v in s.x.iter().chain(&[
+            o.Q1, o.Q2, o.Qv, o.Qts, o.Qtp, o.Ql, o.Qrv, s.u.av, s.u.Qp, s.u.Pt,
+        ]) {
             write!(w, ",{v:e}")?;
         }
         writeln!(w)?;

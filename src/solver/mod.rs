@@ -3,6 +3,13 @@
 //! Knows nothing of valves. [`Rodas4`] is a 4th-order Rosenbrock method with an
 //! embedded 3rd-order error estimate and dense output, on nalgebra fixed-size
 //! matrices: no heap allocation in the step loop.
+//!
+//! Files: [`tableau`] (the published RODAS4 coefficients), `lu` (stack LU with
+//! partial pivoting), `controller` (Gustafsson step-size control), `rodas` (the
+//! integrator: stages, error norm, landing on `t_end`, failures, dense output).
+//!
+//! Error norm: RMS over `i` of `err_i / (atol_i + rtol max(|y_i|, |y_new_i|))`;
+//! a step is accepted when it is <= 1.
 
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};

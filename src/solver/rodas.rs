@@ -16,6 +16,10 @@ use super::{check_rtol, OdeSystem, SolverError, SolverOptions, Stats};
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
+/// Landing steps below this [s] are taken by explicit Euler (`1/(gamma h)` would
+/// overflow near the subnormal range).
+const TINY_STEP: f64 = 1e-300;
+
 /// Rodas4 integrator state. `Clone` + serde so that an FMU can save and
 /// restore it (the step size and dense output travel with it).
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -263,6 +267,24 @@ impl<const N: usize> Rodas4<N> {
                 }));
             }
             attempts += 1;
+
+            if last && h_step < TINY_STEP {
+                // `1/(gamma h)` would overflow: land with an explicit Euler step
+                // (its error ~h^2 is far below round-off here); the proposal is kept.
+                let y_new = comb(&self.y.data.0[0], [h_step], [&l.f0.data.0[0]]);
+                if !all_finite(&y_new) {
+                    let t = self.t;
+                    return Err(self.fail(SolverError::NonFinite { t }));
+                }
+                let euler = Trial {
+                    y_new,
+                    err: 0.0,
+                    k: [[0.0; N]; 5],
+                };
+                self.commit(t_end, h_step, &euler);
+                on_step(self.t, &self.y);
+                return Ok(());
+            }
 
             let trial = self.attempt(sys, &l, h_step);
             let Some(trial) = trial else {
@@ -545,6 +567,16 @@ mod tests {
         assert_eq!(e, SolverError::SingularMatrix { t: 0.0 });
         assert_eq!((s.t(), s.y()[0]), (0.0, 1.0));
         assert_eq!(s.stats().rejected, 1);
+    }
+
+    #[test]
+    fn a_subnormal_landing_step_is_exact_enough_and_keeps_h() {
+        let (mut s, sys) = at_singular_step(1e-14);
+        let h = s.h;
+        s.advance_to(&sys, 1e-320).unwrap();
+        assert_eq!((s.t(), s.y()[0]), (1e-320, 1.0));
+        assert_eq!(s.h, h);
+        assert_eq!(s.stats().lu_decomps, 0);
     }
 
     #[test]

@@ -19,10 +19,19 @@ pub const FATAL: fmi2Status = fmi2Status::fmi2Fatal;
 /// The cdylib of the profile this test was built in.
 #[must_use]
 pub fn cdylib() -> PathBuf {
-    let profile = if cfg!(debug_assertions) { "debug" } else { "release" };
+    let profile = if cfg!(debug_assertions) {
+        "debug"
+    } else {
+        "release"
+    };
     let exe = std::env::current_exe().unwrap();
     // target/<profile>/deps/<test> (honours CARGO_TARGET_DIR), else the manifest's target/.
-    let beside = exe.parent().unwrap().parent().unwrap().join("libpilot_valve.so");
+    let beside = exe
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("libpilot_valve.so");
     if beside.exists() {
         return beside;
     }
@@ -30,7 +39,11 @@ pub fn cdylib() -> PathBuf {
         .join("target")
         .join(profile)
         .join("libpilot_valve.so");
-    assert!(p.exists(), "cdylib not found: {} (cargo builds it with the tests)", p.display());
+    assert!(
+        p.exists(),
+        "cdylib not found: {} (cargo builds it with the tests)",
+        p.display()
+    );
     p
 }
 
@@ -60,49 +73,137 @@ macro_rules! paste_free_api {
 }
 
 macro_rules! fn_type {
-    (fmi2Instantiate) => { fmi2InstantiateTYPE };
-    (fmi2FreeInstance) => { fmi2FreeInstanceTYPE };
-    (fmi2SetDebugLogging) => { fmi2SetDebugLoggingTYPE };
-    (fmi2SetupExperiment) => { fmi2SetupExperimentTYPE };
-    (fmi2EnterInitializationMode) => { fmi2EnterInitializationModeTYPE };
-    (fmi2ExitInitializationMode) => { fmi2ExitInitializationModeTYPE };
-    (fmi2Terminate) => { fmi2TerminateTYPE };
-    (fmi2Reset) => { fmi2ResetTYPE };
-    (fmi2GetReal) => { fmi2GetRealTYPE };
-    (fmi2GetInteger) => { fmi2GetIntegerTYPE };
-    (fmi2GetBoolean) => { fmi2GetBooleanTYPE };
-    (fmi2GetString) => { fmi2GetStringTYPE };
-    (fmi2SetReal) => { fmi2SetRealTYPE };
-    (fmi2SetInteger) => { fmi2SetIntegerTYPE };
-    (fmi2SetBoolean) => { fmi2SetBooleanTYPE };
-    (fmi2SetString) => { fmi2SetStringTYPE };
-    (fmi2GetFMUstate) => { fmi2GetFMUstateTYPE };
-    (fmi2SetFMUstate) => { fmi2SetFMUstateTYPE };
-    (fmi2FreeFMUstate) => { fmi2FreeFMUstateTYPE };
-    (fmi2SerializedFMUstateSize) => { fmi2SerializedFMUstateSizeTYPE };
-    (fmi2SerializeFMUstate) => { fmi2SerializeFMUstateTYPE };
-    (fmi2DeSerializeFMUstate) => { fmi2DeSerializeFMUstateTYPE };
-    (fmi2GetDirectionalDerivative) => { fmi2GetDirectionalDerivativeTYPE };
-    (fmi2SetRealInputDerivatives) => { fmi2SetRealInputDerivativesTYPE };
-    (fmi2GetRealOutputDerivatives) => { fmi2GetRealOutputDerivativesTYPE };
-    (fmi2DoStep) => { fmi2DoStepTYPE };
-    (fmi2CancelStep) => { fmi2CancelStepTYPE };
-    (fmi2GetStatus) => { fmi2GetStatusTYPE };
-    (fmi2GetRealStatus) => { fmi2GetRealStatusTYPE };
-    (fmi2GetIntegerStatus) => { fmi2GetIntegerStatusTYPE };
-    (fmi2GetBooleanStatus) => { fmi2GetBooleanStatusTYPE };
-    (fmi2GetStringStatus) => { fmi2GetStringStatusTYPE };
+    (fmi2Instantiate) => {
+        fmi2InstantiateTYPE
+    };
+    (fmi2FreeInstance) => {
+        fmi2FreeInstanceTYPE
+    };
+    (fmi2SetDebugLogging) => {
+        fmi2SetDebugLoggingTYPE
+    };
+    (fmi2SetupExperiment) => {
+        fmi2SetupExperimentTYPE
+    };
+    (fmi2EnterInitializationMode) => {
+        fmi2EnterInitializationModeTYPE
+    };
+    (fmi2ExitInitializationMode) => {
+        fmi2ExitInitializationModeTYPE
+    };
+    (fmi2Terminate) => {
+        fmi2TerminateTYPE
+    };
+    (fmi2Reset) => {
+        fmi2ResetTYPE
+    };
+    (fmi2GetReal) => {
+        fmi2GetRealTYPE
+    };
+    (fmi2GetInteger) => {
+        fmi2GetIntegerTYPE
+    };
+    (fmi2GetBoolean) => {
+        fmi2GetBooleanTYPE
+    };
+    (fmi2GetString) => {
+        fmi2GetStringTYPE
+    };
+    (fmi2SetReal) => {
+        fmi2SetRealTYPE
+    };
+    (fmi2SetInteger) => {
+        fmi2SetIntegerTYPE
+    };
+    (fmi2SetBoolean) => {
+        fmi2SetBooleanTYPE
+    };
+    (fmi2SetString) => {
+        fmi2SetStringTYPE
+    };
+    (fmi2GetFMUstate) => {
+        fmi2GetFMUstateTYPE
+    };
+    (fmi2SetFMUstate) => {
+        fmi2SetFMUstateTYPE
+    };
+    (fmi2FreeFMUstate) => {
+        fmi2FreeFMUstateTYPE
+    };
+    (fmi2SerializedFMUstateSize) => {
+        fmi2SerializedFMUstateSizeTYPE
+    };
+    (fmi2SerializeFMUstate) => {
+        fmi2SerializeFMUstateTYPE
+    };
+    (fmi2DeSerializeFMUstate) => {
+        fmi2DeSerializeFMUstateTYPE
+    };
+    (fmi2GetDirectionalDerivative) => {
+        fmi2GetDirectionalDerivativeTYPE
+    };
+    (fmi2SetRealInputDerivatives) => {
+        fmi2SetRealInputDerivativesTYPE
+    };
+    (fmi2GetRealOutputDerivatives) => {
+        fmi2GetRealOutputDerivativesTYPE
+    };
+    (fmi2DoStep) => {
+        fmi2DoStepTYPE
+    };
+    (fmi2CancelStep) => {
+        fmi2CancelStepTYPE
+    };
+    (fmi2GetStatus) => {
+        fmi2GetStatusTYPE
+    };
+    (fmi2GetRealStatus) => {
+        fmi2GetRealStatusTYPE
+    };
+    (fmi2GetIntegerStatus) => {
+        fmi2GetIntegerStatusTYPE
+    };
+    (fmi2GetBooleanStatus) => {
+        fmi2GetBooleanStatusTYPE
+    };
+    (fmi2GetStringStatus) => {
+        fmi2GetStringStatusTYPE
+    };
 }
 
 api!(
-    fmi2Instantiate, fmi2FreeInstance, fmi2SetDebugLogging, fmi2SetupExperiment,
-    fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2Terminate, fmi2Reset,
-    fmi2GetReal, fmi2GetInteger, fmi2GetBoolean, fmi2GetString, fmi2SetReal, fmi2SetInteger,
-    fmi2SetBoolean, fmi2SetString, fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate,
-    fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate,
-    fmi2GetDirectionalDerivative, fmi2SetRealInputDerivatives, fmi2GetRealOutputDerivatives,
-    fmi2DoStep, fmi2CancelStep, fmi2GetStatus, fmi2GetRealStatus, fmi2GetIntegerStatus,
-    fmi2GetBooleanStatus, fmi2GetStringStatus,
+    fmi2Instantiate,
+    fmi2FreeInstance,
+    fmi2SetDebugLogging,
+    fmi2SetupExperiment,
+    fmi2EnterInitializationMode,
+    fmi2ExitInitializationMode,
+    fmi2Terminate,
+    fmi2Reset,
+    fmi2GetReal,
+    fmi2GetInteger,
+    fmi2GetBoolean,
+    fmi2GetString,
+    fmi2SetReal,
+    fmi2SetInteger,
+    fmi2SetBoolean,
+    fmi2SetString,
+    fmi2GetFMUstate,
+    fmi2SetFMUstate,
+    fmi2FreeFMUstate,
+    fmi2SerializedFMUstateSize,
+    fmi2SerializeFMUstate,
+    fmi2DeSerializeFMUstate,
+    fmi2GetDirectionalDerivative,
+    fmi2SetRealInputDerivatives,
+    fmi2GetRealOutputDerivatives,
+    fmi2DoStep,
+    fmi2CancelStep,
+    fmi2GetStatus,
+    fmi2GetRealStatus,
+    fmi2GetIntegerStatus,
+    fmi2GetBooleanStatus,
+    fmi2GetStringStatus,
 );
 
 /// The cdylib's functions (loaded once per test process).
@@ -149,7 +250,11 @@ fn logger_fn() -> fmi2CallbackLogger {
     static LIB: OnceLock<libloading::Library> = OnceLock::new();
     let lib = LIB.get_or_init(|| {
         let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
-        let tag = format!("{}_{}", std::process::id(), if cfg!(debug_assertions) { "d" } else { "r" });
+        let tag = format!(
+            "{}_{}",
+            std::process::id(),
+            if cfg!(debug_assertions) { "d" } else { "r" }
+        );
         let src = dir.join(format!("hardening_logger_{tag}.c"));
         let so = dir.join(format!("libhardening_logger_{tag}.so"));
         std::fs::write(&src, LOGGER_C).unwrap();
@@ -159,10 +264,17 @@ fn logger_fn() -> fmi2CallbackLogger {
             .arg(&src)
             .output()
             .expect("the C compiler `cc` is needed for the logger test host");
-        assert!(out.status.success(), "cc: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "cc: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         unsafe { libloading::Library::new(&so).unwrap() }
     });
-    unsafe { *lib.get::<fmi2CallbackLogger>(b"hardening_logger\0").unwrap() }
+    unsafe {
+        *lib.get::<fmi2CallbackLogger>(b"hardening_logger\0")
+            .unwrap()
+    }
 }
 
 type Sink = extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
@@ -221,7 +333,11 @@ impl Host {
             stepFinished: None,
             componentEnvironment: &mut *env as *mut Env as *mut c_void,
         };
-        Self { records, _env: env, callbacks }
+        Self {
+            records,
+            _env: env,
+            callbacks,
+        }
     }
 
     /// Everything logged so far (and forget it).
@@ -305,7 +421,14 @@ pub fn outputs(api: &Api, c: fmi2Component) -> Option<Vec<f64>> {
 
 /// Sets `params` (vr, value), initialises at t = 0, runs S1 with ramps via
 /// fmi2SetRealInputDerivatives at step `h` to `t_end`: P at every point.
-pub fn run_s1(api: &Api, host: &Host, name: &str, params: &[(u32, f64)], h: f64, t_end: f64) -> Vec<f64> {
+pub fn run_s1(
+    api: &Api,
+    host: &Host,
+    name: &str,
+    params: &[(u32, f64)],
+    h: f64,
+    t_end: f64,
+) -> Vec<f64> {
     use pilot_valve::scenario::s1_inputs;
     let c = host.instantiate(api, name, false);
     assert!(!c.is_null());
@@ -324,7 +447,10 @@ pub fn run_s1(api: &Api, host: &Host, name: &str, params: &[(u32, f64)], h: f64,
             assert_eq!((api.fmi2SetReal)(c, vr.as_ptr(), 3, val.as_ptr()), OK);
             let order = [1];
             let slope = [(u1.av - u0.av) / (t1 - t0)];
-            assert_eq!((api.fmi2SetRealInputDerivatives)(c, &md::VR_av, 1, order.as_ptr(), slope.as_ptr()), OK);
+            assert_eq!(
+                (api.fmi2SetRealInputDerivatives)(c, &md::VR_av, 1, order.as_ptr(), slope.as_ptr()),
+                OK
+            );
         };
         set(0.0, h);
         assert_eq!((api.fmi2ExitInitializationMode)(c), OK, "{:?}", host.take());
@@ -336,7 +462,12 @@ pub fn run_s1(api: &Api, host: &Host, name: &str, params: &[(u32, f64)], h: f64,
             if k > 0 {
                 set(t0, t1);
             }
-            assert_eq!((api.fmi2DoStep)(c, t0, t1 - t0, fmi2True), OK, "{:?}", host.take());
+            assert_eq!(
+                (api.fmi2DoStep)(c, t0, t1 - t0, fmi2True),
+                OK,
+                "{:?}",
+                host.take()
+            );
             assert_eq!((api.fmi2GetReal)(c, &md::VR_P, 1, &mut p), OK);
             out.push(p);
         }

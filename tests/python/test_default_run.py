@@ -41,3 +41,18 @@ def test_fmpy_simulate_cli_out_of_the_box(fmu_path, tmp_path):
     assert data["P"][0] == 0.0
     assert abs(data["time"][-1] - 0.5) < 1e-9
     assert abs(data["P"][-1] - 114.6 * BAR) <= 0.005 * 114.6 * BAR, data["P"][-1] / BAR
+
+
+def test_setup_experiment_tolerance_sets_the_solver_rtol(fmu_path):
+    """fmi2SetupExperiment's tolerance reaches the integrator: the default run at rtol 1e-3
+    differs from rtol 1e-9 (measured 5e-4 bar), at rtol 1e-6 it is 100x closer (measured 1e-6
+    bar; the 0.01 bar of the accuracy requirement)."""
+    from fmpy import simulate_fmu
+
+    r = {tol: simulate_fmu(fmu_path, relative_tolerance=tol, output=["P"])["P"] for tol in (1e-3, 1e-6, 1e-9)}
+    d_loose = np.abs(r[1e-3] - r[1e-9]).max()
+    d_default = np.abs(r[1e-6] - r[1e-9]).max()
+    print(f"max |dP| vs rtol 1e-9: rtol 1e-3 {d_loose / BAR:.2e} bar, rtol 1e-6 {d_default / BAR:.2e} bar")
+    assert d_loose > 0.0
+    assert d_default < d_loose / 100
+    assert d_default < 0.01 * BAR
