@@ -8,14 +8,21 @@ use std::path::PathBuf;
 
 const VALVE_GUID: &str = "{67e7ef8e-2687-443e-b2ad-bac148c77697}";
 
-/// `target/<profile>/libpump_circuit.so` (this test is `target/<profile>/deps/exports-*`).
+/// The cdylib cargo built with this test: `target/<profile>/deps/libpump_circuit.so`
+/// beside the test executable (refreshed by every `cargo test`), else the copy in
+/// `target/<profile>/` (refreshed only by `cargo build`).
 fn cdylib() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
-    exe.parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("libpump_circuit.so")
+    let deps = exe.parent().unwrap();
+    let candidates = [
+        deps.join("libpump_circuit.so"),
+        deps.parent().unwrap().join("libpump_circuit.so"),
+    ];
+    candidates
+        .iter()
+        .find(|p| p.exists())
+        .unwrap_or_else(|| panic!("cdylib not found in {candidates:?}"))
+        .clone()
 }
 
 #[test]

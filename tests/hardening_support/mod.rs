@@ -16,35 +16,24 @@ pub const DISCARD: fmi2Status = fmi2Status::fmi2Discard;
 pub const ERROR: fmi2Status = fmi2Status::fmi2Error;
 pub const FATAL: fmi2Status = fmi2Status::fmi2Fatal;
 
-/// The cdylib of the profile this test was built in.
+/// The cdylib cargo built with this test: `target/<profile>/deps/libpilot_valve.so`
+/// beside the test executable (refreshed by every `cargo test`; the copy in
+/// `target/<profile>/` is refreshed only by `cargo build`), else that copy.
 #[must_use]
 pub fn cdylib() -> PathBuf {
-    let profile = if cfg!(debug_assertions) {
-        "debug"
-    } else {
-        "release"
-    };
     let exe = std::env::current_exe().unwrap();
-    // target/<profile>/deps/<test> (honours CARGO_TARGET_DIR), else the manifest's target/.
-    let beside = exe
-        .parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("libpilot_valve.so");
-    if beside.exists() {
-        return beside;
-    }
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("target")
-        .join(profile)
-        .join("libpilot_valve.so");
-    assert!(
-        p.exists(),
-        "cdylib not found: {} (cargo builds it with the tests)",
-        p.display()
-    );
-    p
+    let deps = exe.parent().unwrap();
+    let candidates = [
+        deps.join("libpilot_valve.so"),
+        deps.parent().unwrap().join("libpilot_valve.so"),
+    ];
+    candidates
+        .iter()
+        .find(|p| p.exists())
+        .unwrap_or_else(|| {
+            panic!("cdylib not found in {candidates:?} (cargo builds it with the tests)")
+        })
+        .clone()
 }
 
 macro_rules! api {
