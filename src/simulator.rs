@@ -83,26 +83,6 @@ impl OdeSystem<N_STATES> for ValveOde<'_> {
     }
 }
 
-/// Why [`ValveSim::steady_init`] failed.
-#[derive(Clone, Debug)]
-pub enum InitError {
-    /// No equilibrium was found.
-    Steady(model::SteadyError),
-    /// The equilibrium could not be taken as the integrator's state.
-    Solver(SolverError),
-}
-
-impl std::fmt::Display for InitError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::Steady(e) => write!(f, "steady-state initialisation failed: {e}"),
-            Self::Solver(e) => write!(f, "steady-state initialisation failed: {e}"),
-        }
-    }
-}
-
-impl std::error::Error for InitError {}
-
 /// A valve being simulated. `Clone` is a memcpy (no heap): FMU states are clones.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ValveSim {
@@ -255,14 +235,6 @@ impl ValveSim {
         let mut solver = Rodas4::new(t, y, opts)?;
         std::mem::swap(&mut self.solver, &mut solver);
         Ok(())
-    }
-
-    /// Replace the state by the equilibrium for the current inputs (MODEL.md 8,
-    /// `steady_init`), starting Newton from the current state.
-    pub fn steady_init(&mut self) -> Result<(), InitError> {
-        let x = model::steady_init(&self.params, &self.inputs(), self.state())
-            .map_err(InitError::Steady)?;
-        self.set_state(x).map_err(InitError::Solver)
     }
 
     /// Integrate to exactly `t_end`. On error the valve stays at the last accepted

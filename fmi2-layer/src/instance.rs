@@ -370,6 +370,22 @@ impl<M: Fmi2Model> Instance<M> {
         Ok(())
     }
 
+    /// [`Self::atomically`] for calls that change more than one value; a single
+    /// model call is atomic by the [`Fmi2Model`] contract (a failed `set_*` leaves
+    /// the model unchanged), so the clone is spared on the hot path (one input
+    /// per call, fmi2SetTime and fmi2SetContinuousStates in Model Exchange).
+    fn atomically_if(
+        &mut self,
+        several: bool,
+        f: impl FnOnce(&mut M) -> CallResult<()>,
+    ) -> CallResult<()> {
+        if several {
+            self.atomically(f)
+        } else {
+            f(&mut self.model)
+        }
+    }
+
     // ----------------------------------------------------------------- common
 
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&CStr]) -> CallResult {
@@ -472,7 +488,7 @@ impl<M: Fmi2Model> Instance<M> {
     ) -> CallResult {
         need_len("value", values.len(), vr.len())?;
         let ph = phase(self.state);
-        self.atomically(|m| {
+        self.atomically_if(vr.len() > 1, |m| {
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
                 set(m, r, v, ph)
                     .map_err(|e| Failure::model(e, true, format_args!("vr[{i}] = {r}: ")))?;
@@ -695,7 +711,7 @@ impl<M: Fmi2Model> Instance<M> {
     ) -> CallResult {
         need_len("order", order.len(), vr.len())?;
         need_len("value", value.len(), vr.len())?;
-        self.atomically(|m| {
+        self.atomically_if(vr.len() > 1, |m| {
             for (i, ((&r, &k), &v)) in vr.iter().zip(order).zip(value).enumerate() {
                 m.set_real_input_derivative(r, k, v).map_err(|e| {
                     Failure::model(e, false, format_args!("vr[{i}] = {r}, order {k}: "))
@@ -897,7 +913,7 @@ impl<M: Fmi2Model> Instance<M> {
         if !t.is_finite() {
             return Err(Failure::error(format!("time = {t} is not finite")));
         }
-        self.atomically(|m| {
+        self.atomically_if(false, |m| {
             m.set_time(t)
                 .map_err(|e| Failure::model(e, false, format_args!("")))
         })?;
@@ -907,7 +923,7 @@ impl<M: Fmi2Model> Instance<M> {
     /// Atomic: a rejected state vector (e.g. a NaN) leaves the states unchanged.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
         self.check_nx("nx", x.len())?;
-        self.atomically(|m| {
+        self.atomically_if(false, |m| {
             m.set_states(x)
                 .map_err(|e| Failure::model(e, false, format_args!("")))
         })?;

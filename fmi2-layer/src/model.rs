@@ -55,9 +55,11 @@ impl ModelError {
 /// Value reference, as in modelDescription.xml.
 pub type ValueReference = u32;
 
-/// A model behind the FMI 2.0 layer. `Clone` must not allocate for models used
-/// in a hot loop (the layer clones to make multi-value `set_*` calls atomic:
-/// either every value is taken or none). Serde for fmi2SerializeFMUstate.
+/// A model behind the FMI 2.0 layer. Every method that changes the model must
+/// leave it unchanged when it returns an error (validate, then store): single
+/// calls are then atomic without a copy. The layer clones the model only to make
+/// a multi-value `set_*` call atomic (either every value is taken or none), so
+/// `Clone` should not allocate. Serde for fmi2SerializeFMUstate.
 pub trait Fmi2Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// The `guid` of modelDescription.xml, checked by fmi2Instantiate.
     const GUID: &'static str;

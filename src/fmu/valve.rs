@@ -380,17 +380,19 @@ impl Fmi2Model for Valve {
         self.inputs
             .validate()
             .map_err(|e| ModelError::error(e.to_string()))?;
+        // The rest state or the equilibrium (cached if fmi2GetReal already asked for it).
+        let x0 = self.initial_state(&p)?;
+        *self.initial_cache.get_mut() = None;
         if self.model_exchange {
-            let x = self.initial_state(&p)?;
             self.me_run = Some(MeRun {
                 t: self.start_time,
-                x,
+                x: x0,
                 inputs: self.inputs,
                 params: p,
             });
             return Ok(());
         }
-        let mut sim = ValveSim::new(p, self.inputs, self.start_time, self.rtol)
+        let mut sim = ValveSim::with_state(p, self.inputs, self.start_time, x0, self.rtol)
             .map_err(|e| ModelError::error(format!("cannot start the integrator: {e}")))?;
         if self.slopes
             != (Inputs {
@@ -400,10 +402,6 @@ impl Fmi2Model for Valve {
             })
         {
             sim.set_input_slopes(self.slopes);
-        }
-        if self.steady_init {
-            sim.steady_init()
-                .map_err(|e| ModelError::error(e.to_string()))?;
         }
         self.sim = Some(sim);
         Ok(())
