@@ -134,6 +134,7 @@ fn phase(state: ModelState) -> Phase {
     match state {
         ModelState::Instantiated => Phase::Instantiated,
         ModelState::InitializationMode => Phase::Initialization,
+        ModelState::ContinuousTimeMode => Phase::ContinuousTime,
         _ => Phase::Running,
     }
 }

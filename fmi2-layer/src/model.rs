@@ -13,8 +13,12 @@ pub enum Phase {
     Instantiated,
     /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
     Initialization,
-    /// After fmi2ExitInitializationMode (stepping).
+    /// After fmi2ExitInitializationMode: Co-Simulation stepping, or Model
+    /// Exchange event mode (tunable parameters may change).
     Running,
+    /// Model Exchange continuous-time mode: FMI 2.0 allows only continuous inputs
+    /// here; a tunable parameter waits for fmi2EnterEventMode.
+    ContinuousTime,
 }
 
 /// How bad a model error is (maps to fmi2Discard / fmi2Error / fmi2Fatal).

@@ -477,6 +477,25 @@ fn fixed_parameters_are_refused_after_initialisation_but_yo_is_tunable() {
     assert_eq!(v.sim().unwrap().params().yo, 3e-3);
 }
 
+/// FMI 2.0 ME: in continuous-time mode only continuous inputs may be set; a
+/// tunable parameter waits for event mode (`Phase::Running`).
+#[test]
+fn model_exchange_takes_yo_in_event_mode_only() {
+    let mut v = running();
+    let e = v
+        .set_real(md::VR_yo, 3e-3, Phase::ContinuousTime)
+        .unwrap_err();
+    assert!(
+        e.message.contains("yo") && e.message.contains("event mode"),
+        "{}",
+        e.message
+    );
+    assert_eq!(v.get_real(md::VR_yo).unwrap(), 2e-3);
+    v.set_real(md::VR_av, 1e-5, Phase::ContinuousTime).unwrap();
+    v.set_real(md::VR_yo, 3e-3, Phase::Running).unwrap();
+    assert_eq!(v.get_real(md::VR_yo).unwrap(), 3e-3);
+}
+
 #[test]
 fn unknown_and_mistyped_value_references_are_errors() {
     let mut v = instantiated();

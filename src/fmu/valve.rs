@@ -267,6 +267,11 @@ impl Valve {
         phase: Phase,
     ) -> Result<(), ModelError> {
         let name = v.name;
+        if phase == Phase::ContinuousTime {
+            return Err(ModelError::error(format!(
+                "`{name}` is a parameter: in continuous-time mode only inputs may be set (set it in event mode, FMI 2.0 ME)"
+            )));
+        }
         let running = phase == Phase::Running || self.initialised();
         if running && v.variability != Variability::Tunable {
             return Err(ModelError::error(format!(
