@@ -8,43 +8,19 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use pilot_valve::fmi2::types::*;
 use pilot_valve::fmu::md;
+use pilot_valve::fmu::me::{DERIVATIVE_VRS, STATE_VRS};
 use pilot_valve::model::{self, Inputs, Params};
 use std::ffi::CString;
 use std::hint::black_box;
-use std::path::PathBuf;
 use std::ptr::null_mut;
 
-const NX: usize = 7;
-const STATES: [u32; NX] = [
-    md::VR_P,
-    md::VR_P1,
-    md::VR_P2,
-    md::VR_x,
-    md::VR_vx,
-    md::VR_y,
-    md::VR_vy,
-];
-const DERS: [u32; NX] = [
-    md::VR_der_P,
-    md::VR_der_P1,
-    md::VR_der_P2,
-    md::VR_der_x,
-    md::VR_der_vx,
-    md::VR_der_y,
-    md::VR_der_vy,
-];
+const NX: usize = model::N_STATES;
+const STATES: [u32; NX] = STATE_VRS;
+const DERS: [u32; NX] = DERIVATIVE_VRS;
 
-fn cdylib() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    [
-        deps.join("libpilot_valve.so"),
-        deps.parent().unwrap().join("libpilot_valve.so"),
-    ]
-    .into_iter()
-    .find(|p| p.exists())
-    .expect("libpilot_valve.so next to the bench (cargo bench builds it)")
-}
+#[path = "../tests/common/cdylib.rs"]
+mod cdylib;
+use cdylib::cdylib;
 
 struct Api {
     _lib: libloading::Library,

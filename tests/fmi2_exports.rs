@@ -5,22 +5,11 @@
 
 use pilot_valve::fmi2::types::*;
 use std::ffi::CStr;
-use std::path::PathBuf;
 use std::ptr::{null, null_mut};
 
-fn cdylib() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    let candidates = [
-        deps.join("libpilot_valve.so"),
-        deps.parent().unwrap().join("libpilot_valve.so"),
-    ];
-    candidates
-        .iter()
-        .find(|p| p.exists())
-        .unwrap_or_else(|| panic!("cdylib not found in {candidates:?}"))
-        .clone()
-}
+#[path = "common/cdylib.rs"]
+mod cdylib;
+use cdylib::cdylib;
 
 #[test]
 fn dynamic_symbol_table_has_exactly_the_header_functions() {

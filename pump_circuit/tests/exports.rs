@@ -8,21 +8,11 @@ use std::path::PathBuf;
 
 const VALVE_GUID: &str = "{67e7ef8e-2687-443e-b2ad-bac148c77697}";
 
-/// The cdylib cargo built with this test: `target/<profile>/deps/libpump_circuit.so`
-/// beside the test executable (refreshed by every `cargo test`), else the copy in
-/// `target/<profile>/` (refreshed only by `cargo build`).
+#[path = "../../tests/common/cdylib.rs"]
+mod cdylib;
+
 fn cdylib() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    let candidates = [
-        deps.join("libpump_circuit.so"),
-        deps.parent().unwrap().join("libpump_circuit.so"),
-    ];
-    candidates
-        .iter()
-        .find(|p| p.exists())
-        .unwrap_or_else(|| panic!("cdylib not found in {candidates:?}"))
-        .clone()
+    cdylib::cdylib_named("libpump_circuit.so")
 }
 
 #[test]

@@ -7,34 +7,17 @@
 
 use pilot_valve::fmi2::types::*;
 use pilot_valve::fmu::md;
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::PathBuf;
-use std::sync::{Mutex, OnceLock};
+use std::sync::OnceLock;
 
 pub const OK: fmi2Status = fmi2Status::fmi2OK;
 pub const DISCARD: fmi2Status = fmi2Status::fmi2Discard;
 pub const ERROR: fmi2Status = fmi2Status::fmi2Error;
 pub const FATAL: fmi2Status = fmi2Status::fmi2Fatal;
 
-/// The cdylib cargo built with this test: `target/<profile>/deps/libpilot_valve.so`
-/// beside the test executable (refreshed by every `cargo test`; the copy in
-/// `target/<profile>/` is refreshed only by `cargo build`), else that copy.
-#[must_use]
-pub fn cdylib() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    let candidates = [
-        deps.join("libpilot_valve.so"),
-        deps.parent().unwrap().join("libpilot_valve.so"),
-    ];
-    candidates
-        .iter()
-        .find(|p| p.exists())
-        .unwrap_or_else(|| {
-            panic!("cdylib not found in {candidates:?} (cargo builds it with the tests)")
-        })
-        .clone()
-}
+#[path = "../common/cdylib.rs"]
+mod cdylib;
+pub use cdylib::cdylib;
 
 macro_rules! api {
     ($($f:ident),* $(,)?) => {
@@ -206,156 +189,24 @@ pub fn api() -> Api {
     Api::load(lib)
 }
 
-// ------------------------------------------------------------------ logger
+// -------------------------------------------------------------------- host
 
-/// One message as the host's logger received it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Record {
-    pub instance: String,
-    pub status: i32,
-    pub category: String,
-    pub message: String,
-}
-
-const LOGGER_C: &str = r#"
-#include <stdarg.h>
-#include <stdio.h>
-typedef void (*sink_t)(void *ctx, const char *instance, int status, const char *category,
-                       const char *message);
-typedef struct { sink_t sink; void *ctx; } env_t;
-void hardening_logger(void *env, const char *instance, int status, const char *category,
-                      const char *format, ...) {
-    char buf[16384];
-    va_list ap;
-    va_start(ap, format);
-    vsnprintf(buf, sizeof buf, format, ap);
-    va_end(ap);
-    env_t *e = (env_t *)env;
-    if (e && e->sink) e->sink(e->ctx, instance, status, category, buf);
-}
-"#;
-
-fn logger_fn() -> fmi2CallbackLogger {
-    static LIB: OnceLock<libloading::Library> = OnceLock::new();
-    let lib = LIB.get_or_init(|| {
-        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
-        let tag = format!(
-            "{}_{}",
-            std::process::id(),
-            if cfg!(debug_assertions) { "d" } else { "r" }
-        );
-        let src = dir.join(format!("hardening_logger_{tag}.c"));
-        let so = dir.join(format!("libhardening_logger_{tag}.so"));
-        std::fs::write(&src, LOGGER_C).unwrap();
-        let out = std::process::Command::new("cc")
-            .args(["-shared", "-fPIC", "-O1", "-o"])
-            .arg(&so)
-            .arg(&src)
-            .output()
-            .expect("the C compiler `cc` is needed for the logger test host");
-        assert!(
-            out.status.success(),
-            "cc: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        unsafe { libloading::Library::new(&so).unwrap() }
-    });
-    unsafe {
-        *lib.get::<fmi2CallbackLogger>(b"hardening_logger\0")
-            .unwrap()
-    }
-}
-
-type Sink = extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
-
-#[repr(C)]
-struct Env {
-    sink: Sink,
-    ctx: *mut c_void,
-}
-
-fn text(p: *const c_char) -> String {
-    if p.is_null() {
-        "<NULL>".into()
-    } else {
-        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-    }
-}
-
-extern "C" fn sink(
-    ctx: *mut c_void,
-    instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-) {
-    let records = unsafe { &*(ctx as *const Mutex<Vec<Record>>) };
-    records.lock().unwrap().push(Record {
-        instance: text(instance),
-        status,
-        category: text(category),
-        message: text(message),
-    });
-}
-
-/// An importer: callbacks with the capturing C logger (or none).
-pub struct Host {
-    records: Box<Mutex<Vec<Record>>>,
-    _env: Box<Env>,
-    pub callbacks: fmi2CallbackFunctions,
-}
-
-unsafe impl Send for Host {}
+#[path = "../common/host.rs"]
+mod host;
+#[allow(unused_imports)] // not every test names `Record`
+pub use host::{Host, Record};
 
 impl Host {
-    #[must_use]
-    pub fn new() -> Self {
-        let records = Box::new(Mutex::new(Vec::new()));
-        let mut env = Box::new(Env {
-            sink,
-            ctx: &*records as *const Mutex<Vec<Record>> as *mut c_void,
-        });
-        let callbacks = fmi2CallbackFunctions {
-            logger: Some(logger_fn()),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: &mut *env as *mut Env as *mut c_void,
-        };
-        Self {
-            records,
-            _env: env,
-            callbacks,
-        }
-    }
-
-    /// Everything logged so far (and forget it).
-    pub fn take(&self) -> Vec<Record> {
-        std::mem::take(&mut *self.records.lock().unwrap())
-    }
-
     /// fmi2Instantiate (co-simulation, right GUID).
     #[must_use]
     pub fn instantiate(&self, api: &Api, name: &str, logging_on: bool) -> fmi2Component {
-        let name = CString::new(name).unwrap();
-        let guid = CString::new(md::GUID).unwrap();
-        unsafe {
-            (api.fmi2Instantiate)(
-                name.as_ptr(),
-                fmi2Type::fmi2CoSimulation,
-                guid.as_ptr(),
-                c"file:///nowhere".as_ptr(),
-                &self.callbacks,
-                fmi2False,
-                i32::from(logging_on),
-            )
-        }
-    }
-}
-
-impl Default for Host {
-    fn default() -> Self {
-        Self::new()
+        self.instantiate_with(
+            api.fmi2Instantiate,
+            fmi2Type::fmi2CoSimulation,
+            md::GUID,
+            name,
+            logging_on,
+        )
     }
 }
 

@@ -10,56 +10,20 @@ pub use fmi2_support::Host;
 pub use pilot_valve::fmi2::types::*;
 pub use pilot_valve::fmu::md;
 pub use pilot_valve::fmu::*;
-use std::ffi::CString;
 
 pub const OK: fmi2Status = fmi2Status::fmi2OK;
 pub const ERROR: fmi2Status = fmi2Status::fmi2Error;
-pub const NX: usize = 7;
+pub const NX: usize = pilot_valve::model::N_STATES;
 
-/// The state value references, `P` ... `vy`.
-pub const STATES: [u32; NX] = [
-    md::VR_P,
-    md::VR_P1,
-    md::VR_P2,
-    md::VR_x,
-    md::VR_vx,
-    md::VR_y,
-    md::VR_vy,
-];
-pub const DERS: [u32; NX] = [
-    md::VR_der_P,
-    md::VR_der_P1,
-    md::VR_der_P2,
-    md::VR_der_x,
-    md::VR_der_vx,
-    md::VR_der_y,
-    md::VR_der_vy,
-];
-pub const INPUTS: [u32; 3] = [md::VR_av, md::VR_Qp, md::VR_Pt];
-pub const FLOWS: [u32; 7] = [
-    md::VR_Q1,
-    md::VR_Q2,
-    md::VR_Qv,
-    md::VR_Qts,
-    md::VR_Qtp,
-    md::VR_Ql,
-    md::VR_Qrv,
-];
+/// The library's value references: states `P` ... `vy`, their derivatives
+/// `der(P)` ... `der(vy)`, inputs `[av, Qp, Pt]`, flows (`model::Outputs` order).
+#[allow(unused_imports)] // not every me_* test uses all four
+pub use pilot_valve::fmu::me::{
+    DERIVATIVE_VRS as DERS, FLOW_VRS as FLOWS, INPUT_VRS as INPUTS, STATE_VRS as STATES,
+};
 
 pub fn instantiate(host: &Host, ty: fmi2Type) -> fmi2Component {
-    let name = CString::new("me-test").unwrap();
-    let guid = CString::new(md::GUID).unwrap();
-    unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            ty,
-            guid.as_ptr(),
-            c"file:///nowhere".as_ptr(),
-            &host.callbacks,
-            fmi2False,
-            fmi2False,
-        )
-    }
+    host.instantiate_with(fmi2Instantiate, ty, md::GUID, "me-test", false)
 }
 
 pub fn logged(host: &Host, status: i32, needle: &str) -> bool {
