@@ -12,7 +12,8 @@ use nalgebra::SVector;
 /// the compile-time-bounded loops carry no bounds checks.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Lu<const N: usize> {
-    /// `lu[j][i]`: `L_ij` (unit diagonal not stored) for `i > j`, `U_ij` for `i <= j`.
+    /// `lu[j][i]`: `L_ij` (unit diagonal not stored) for `i > j`, `U_ij / U_jj` for
+    /// `i < j` (the diagonal entry is left as `U_jj`, unused by the solves).
     lu: [[f64; N]; N],
     /// `1 / U_kk`.
     inv_diag: [f64; N],
@@ -76,6 +77,15 @@ impl<const N: usize> Lu<N> {
                 }
             }
         }
+        // Pre-scale the strict upper triangle by the reciprocal pivots (column `j`
+        // of `U` times `1 / U_jj`): the back substitution then updates with the
+        // unscaled `x_j`, one multiplication fewer on its serial dependency chain.
+        for (j, col) in a.iter_mut().enumerate() {
+            let d = inv_diag[j];
+            for i in 0..j {
+                col[i] *= d;
+            }
+        }
         Some(Self {
             lu: a,
             inv_diag,
@@ -95,12 +105,14 @@ impl<const N: usize> Lu<N> {
             }
         }
         for j in (0..N).rev() {
-            let xj = x[j] * self.inv_diag[j];
-            x[j] = xj;
+            let xj = x[j];
             let col = &self.lu[j];
             for i in 0..j {
                 x[i] -= col[i] * xj;
             }
+        }
+        for j in 0..N {
+            x[j] *= self.inv_diag[j];
         }
         x
     }

@@ -71,10 +71,15 @@ enum Failure {
     Singular,
 }
 
-/// All finite: `0 x` is 0 for finite `x` and NaN otherwise (branch-free).
-#[inline]
+/// All finite. Branch-free OR of per-element tests: unlike a floating-point sum
+/// (a serial chain of adds), the boolean reduction vectorises.
+#[inline(always)]
 fn all_finite(v: &[f64]) -> bool {
-    v.iter().fold(0.0, |acc, x| acc + 0.0 * x) == 0.0
+    let mut bad = false;
+    for x in v {
+        bad |= !x.is_finite();
+    }
+    !bad
 }
 
 /// `base + sum_m c[m] ks[m]` (unrolled for fixed `N`, `M`).
@@ -223,25 +228,30 @@ impl<const N: usize> Rodas4<N> {
         let h_max = self.opts.h_max;
         let max_steps = self.opts.max_steps;
         let mut attempts: u64 = 0;
-        let mut lin: Option<Linearisation<N>> = None;
+        // The linearisation at the current point, kept in place across rejected
+        // attempts (no moves of the Jacobian); refreshed after every accepted step.
+        let mut l = Linearisation {
+            f0: SVector::zeros(),
+            jac: SMatrix::zeros(),
+            ft: SVector::zeros(),
+        };
+        let mut have_lin = false;
         let mut h = self.h.unwrap_or(f64::INFINITY);
         let mut failure = Failure::ErrorTest;
         loop {
-            let l = match lin.take() {
-                Some(l) => l,
-                None => {
-                    let (f0, jac, ft) = sys.rhs_and_jacobian(self.t, &self.y);
-                    self.stats.rhs_evals += 1;
-                    self.stats.jac_evals += 1;
-                    if !(all_finite(f0.as_slice())
-                        && all_finite(jac.as_slice())
-                        && all_finite(ft.as_slice()))
-                    {
-                        return Err(self.fail(SolverError::NonFinite { t: self.t }));
-                    }
-                    Linearisation { f0, jac, ft }
+            if !have_lin {
+                let (f0, jac, ft) = sys.rhs_and_jacobian(self.t, &self.y);
+                self.stats.rhs_evals += 1;
+                self.stats.jac_evals += 1;
+                if !(all_finite(f0.as_slice())
+                    && all_finite(jac.as_slice())
+                    && all_finite(ft.as_slice()))
+                {
+                    return Err(self.fail(SolverError::NonFinite { t: self.t }));
                 }
-            };
+                l = Linearisation { f0, jac, ft };
+                have_lin = true;
+            }
             if self.fresh_start || self.h.is_none() {
                 h = h.min(self.starting_step(&l));
                 self.fresh_start = false;
@@ -291,21 +301,18 @@ impl<const N: usize> Rodas4<N> {
                 self.stats.rejected += 1;
                 failure = Failure::Singular;
                 h = self.ctrl.reject_hard(h_step);
-                lin = Some(l);
                 continue;
             };
             if !(trial.err.is_finite() && all_finite(&trial.y_new)) {
                 self.stats.rejected += 1;
                 failure = Failure::NonFinite;
                 h = self.ctrl.reject_hard(h_step);
-                lin = Some(l);
                 continue;
             }
             if trial.err > 1.0 {
                 self.stats.rejected += 1;
                 failure = Failure::ErrorTest;
                 h = self.ctrl.reject(h_step, trial.err);
-                lin = Some(l);
                 continue;
             }
 
@@ -317,6 +324,7 @@ impl<const N: usize> Rodas4<N> {
             };
             let t_new = if last { t_end } else { self.t + h_step };
             self.commit(t_new, h_step, &trial);
+            have_lin = false;
             h = h_new.min(h_max);
             self.h = Some(h);
             failure = Failure::ErrorTest;
