@@ -143,6 +143,12 @@ fn run(a: &Args) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
+    // Like other command-line tools, end quietly when the reader of stdout goes away
+    // (`scenarios s1 | head`) instead of panicking on a broken pipe.
+    // SAFETY: called before any other thread exists; SIG_DFL is a valid disposition.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     match parse().and_then(|a| run(&a)) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.is_empty() => {
