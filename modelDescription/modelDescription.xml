@@ -157,12 +157,12 @@
   </TypeDefinitions>
 
   <LogCategories>
-    <Category name="logEvents" description="Calls of the FMI functions and changes of the calling-sequence state (verbose)"/>
+    <Category name="logEvents" description="Changes of the calling-sequence state (e.g. Instantiated to InitializationMode)"/>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
     <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard (a communication step the integrator could not complete)"/>
     <Category name="logStatusError" description="Messages of calls that return fmi2Error (invalid values, illegal call sequence, failed initialisation)"/>
     <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal"/>
-    <Category name="logAll" description="All of the above"/>
+    <Category name="logAll" description="A trace of every FMI call; switches on every category above"/>
   </LogCategories>
 
   <DefaultExperiment startTime="0" stopTime="0.5" tolerance="1e-6" stepSize="1e-3"/>

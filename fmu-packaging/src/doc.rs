@@ -178,7 +178,7 @@ th {{ background: #eee; text-align: left; }} table.eq td:first-child {{ white-sp
 </style></head><body>
 <h1>{name}</h1>
 <p>{desc}</p>
-<p>FMI {fmi} Co-Simulation FMU, model identifier <code>pilot_valve</code>, version {ver}, GUID <code>{guid}</code>.
+<p>FMI {fmi} FMU (Co-Simulation and Model Exchange, one binary), model identifier <code>pilot_valve</code>, version {ver}, GUID <code>{guid}</code>.
 Binary for <code>linux64</code> only.</p>
 "#,
         name = escape(get("modelName")),
