@@ -29,7 +29,7 @@
 
 use super::fmu_state::{self, Registry, Snapshot};
 use super::logging::{sanitize, LogCategory, Logger};
-use super::model::{Fmi2Model, ModelError, Phase, Severity, ValueReference};
+use super::model::{check_experiment, Fmi2Model, ModelError, Phase, Severity, ValueReference};
 use super::state::{allowed, Call, Interface, ModelState};
 use super::types::*;
 use std::ffi::{CStr, CString};
@@ -402,25 +402,8 @@ impl<M: Fmi2Model> Instance<M> {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> CallResult {
-        if !start_time.is_finite() {
-            return Err(Failure::error(format!(
-                "startTime = {start_time} is not finite"
-            )));
-        }
-        if let Some(tol) = tolerance {
-            if !(tol.is_finite() && tol > 0.0) {
-                return Err(Failure::error(format!(
-                    "tolerance = {tol} must be finite and > 0"
-                )));
-            }
-        }
-        if let Some(stop) = stop_time {
-            if !(stop.is_finite() && stop >= start_time) {
-                return Err(Failure::error(format!(
-                    "stopTime = {stop} must be finite and >= startTime = {start_time}"
-                )));
-            }
-        }
+        check_experiment(tolerance, start_time, stop_time)
+            .map_err(|e| Failure::error(e.message))?;
         self.atomically(|m| {
             m.setup_experiment(tolerance, start_time, stop_time)
                 .map_err(|e| Failure::model(e, false, format_args!("")))

@@ -18,4 +18,4 @@ pub mod model;
 pub mod state;
 pub mod types;
 pub use logging::LOG_CATEGORIES;
-pub use model::{Fmi2Model, ModelError, Phase, Severity, ValueReference};
+pub use model::{check_experiment, Fmi2Model, ModelError, Phase, Severity, ValueReference};

@@ -56,6 +56,42 @@ impl ModelError {
     }
 }
 
+/// The arguments of fmi2SetupExperiment that no model can use: a start time that
+/// is not finite, a tolerance that is not in (0, 1), a stop time before the start.
+/// The layer checks them before the model sees them; models that are also driven
+/// directly (tests, tools) call it too.
+pub fn check_experiment(
+    tolerance: Option<f64>,
+    start_time: f64,
+    stop_time: Option<f64>,
+) -> Result<(), ModelError> {
+    if !start_time.is_finite() {
+        return Err(ModelError::error(format!(
+            "startTime = {start_time} is not finite"
+        )));
+    }
+    if let Some(tol) = tolerance {
+        if !(tol.is_finite() && tol > 0.0) {
+            return Err(ModelError::error(format!(
+                "tolerance = {tol} must be finite and > 0"
+            )));
+        }
+        if tol >= 1.0 {
+            return Err(ModelError::error(format!(
+                "tolerance = {tol} must be < 1 (a relative tolerance)"
+            )));
+        }
+    }
+    if let Some(stop) = stop_time {
+        if !(stop.is_finite() && stop >= start_time) {
+            return Err(ModelError::error(format!(
+                "stopTime = {stop} must be finite and >= startTime = {start_time}"
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// Value reference, as in modelDescription.xml.
 pub type ValueReference = u32;
 

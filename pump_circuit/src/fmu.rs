@@ -175,25 +175,7 @@ impl Fmi2Model for Pump {
                 "fmi2SetupExperiment after initialisation",
             ));
         }
-        if let Some(tol) = tolerance {
-            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
-                return Err(ModelError::error(format!(
-                    "tolerance {tol} must be in (0, 1)"
-                )));
-            }
-        }
-        if !start_time.is_finite() {
-            return Err(ModelError::error(format!(
-                "startTime {start_time} must be finite"
-            )));
-        }
-        if let Some(stop) = stop_time {
-            if !(stop.is_finite() && stop >= start_time) {
-                return Err(ModelError::error(format!(
-                    "stopTime {stop} must be finite and >= startTime {start_time}"
-                )));
-            }
-        }
+        fmi2_layer::check_experiment(tolerance, start_time, stop_time)?;
         self.rtol = tolerance.unwrap_or(DEFAULT_TOLERANCE);
         self.start_time = start_time;
         Ok(())
