@@ -31,7 +31,7 @@ pub trait Scalar:
     fn re(self) -> f64;
     /// Square root (the derivative is infinite at 0: keep the argument positive).
     fn sqrt(self) -> Self;
-    /// Hyperbolic tangent.
+    /// Hyperbolic tangent ([`crate::math::tanh`]).
     fn tanh(self) -> Self;
     /// Absolute value; derivative +1 at 0.
     fn abs(self) -> Self;
@@ -90,7 +90,7 @@ impl Scalar for f64 {
     }
     #[inline(always)]
     fn tanh(self) -> Self {
-        f64::tanh(self)
+        crate::math::tanh(self)
     }
     #[inline(always)]
     fn abs(self) -> Self {
@@ -284,7 +284,7 @@ impl<const N: usize> Scalar for Dual<N> {
     }
     #[inline(always)]
     fn tanh(self) -> Self {
-        let t = self.re.tanh();
+        let t = crate::math::tanh(self.re);
         self.chain(t, 1.0 - t * t)
     }
     #[inline(always)]
@@ -361,7 +361,7 @@ mod tests {
                 a,
                 b.abs(),
             );
-            check(|x, y| (x * y).tanh(), |x, y| (x * y).tanh(), a, b);
+            check(|x, y| (x * y).tanh(), |x, y| crate::math::tanh(x * y), a, b);
             check(|x, y| (x * y).abs(), |x, y| (x * y).abs(), a, b);
             check(
                 |x, y| (x + y * 3.0).recip(),

@@ -6,6 +6,7 @@
 //!   (state, inputs, parameters); knows nothing of FMI or of the integrator.
 //! - [`dual`]: forward-mode dual numbers, so that one generic model function
 //!   gives both the right-hand side and its exact Jacobian.
+//! - [`math`]: a fast `tanh` for the friction law (the C library's is slow).
 //! - [`solver`]: a stiff, L-stable Rosenbrock integrator (Rodas4) that knows
 //!   nothing of valves.
 //! - [`scenario`]: MODEL.md section 9 scenarios (S1, S2, S3) and their key figures.
@@ -13,6 +14,7 @@
 //! - `fmu`: the glue that presents the valve model to the `fmi2` layer.
 
 pub mod dual;
+pub mod math;
 pub mod model;
 pub mod scenario;
 pub mod simulator;
