@@ -33,13 +33,13 @@ fn bench(c: &mut Criterion) {
         }
         let per_run = t0.elapsed().as_secs_f64() / reps as f64;
         println!(
-            "S1, one advance_to per {label}: {calls} calls, final P {:.3} bar; {} steps, {} rejected, {} rhs, {} jacobians, {} LU; {:.3} ms per run, {:.3} us per call",
+            "S1, one advance_to per {label}: {calls} calls, final P {:.3} bar; {} steps, {} rejected, {} rhs, {} jacobians, {} factorisations of W; {:.3} ms per run, {:.3} us per call",
             p * 1e-5,
             s.steps,
             s.rejected,
             s.rhs_evals,
             s.jac_evals,
-            s.lu_decomps,
+            s.factorizations,
             per_run * 1e3,
             per_run / calls * 1e6
         );

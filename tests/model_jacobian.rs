@@ -1,6 +1,8 @@
 //! The one-pass dual Jacobians against central finite differences.
 use nalgebra::{SMatrix, SVector};
-use pilot_valve::model::{derivatives, jacobian, output_jacobian, outputs, Inputs, Params, State};
+use pilot_valve::model::{
+    derivatives, idx, jacobian, jacobian_along, output_jacobian, outputs, Inputs, Params, State,
+};
 
 /// Typical magnitudes for the FD steps and the error scale.
 const XS: [f64; 7] = [1e7, 1e7, 1e7, 1e-4, 1e-2, 1e-4, 1e-2];
@@ -131,6 +133,49 @@ fn state_jacobian_matches_finite_differences() {
                 .map(|(s, v)| s + v.abs())
                 .collect::<Vec<_>>(),
         );
+    }
+}
+
+#[test]
+fn jacobian_along_an_input_direction_is_the_full_jacobian_times_it() {
+    let du = Inputs {
+        av: -2e-4,
+        Qp: 3e-3,
+        Pt: 1e7,
+    };
+    for (name, x, u) in states() {
+        let p = Params::default();
+        let full = jacobian(&p, &x, &u);
+        let along = jacobian_along(&p, &x, &u, &du);
+        assert_eq!(along.f, full.f, "{name}: f bit for bit");
+        assert_eq!(along.dfdx, full.dfdx, "{name}: df/dx bit for bit");
+        let expected = full.dfdu * SVector::<f64, 3>::from(du.to_array());
+        for i in 0..7 {
+            let scale = expected.abs().max().max(1e-300);
+            assert!(
+                (along.dfdu_du[i] - expected[i]).abs() <= 1e-14 * scale,
+                "{name} row {i}: {} vs {}",
+                along.dfdu_du[i],
+                expected[i]
+            );
+        }
+    }
+}
+
+/// The integrator eliminates the rows `dx/dt = vx`, `dy/dt = vy`
+/// (`OdeSystem::KINEMATIC`): their Jacobian rows must be exactly unit vectors.
+#[test]
+fn kinematic_rows_are_exact_unit_vectors() {
+    for (name, x, u) in states() {
+        let j = jacobian(&Params::default(), &x, &u);
+        for (row, vel) in [(idx::X, idx::VX), (idx::Y, idx::VY)] {
+            for c in 0..7 {
+                let want = if c == vel { 1.0 } else { 0.0 };
+                assert_eq!(j.dfdx[(row, c)], want, "{name}: J[{row}][{c}]");
+            }
+            assert_eq!(j.dfdu.row(row).amax(), 0.0, "{name}: df/du row {row}");
+            assert_eq!(j.f[row], x[vel], "{name}: f[{row}]");
+        }
     }
 }
 

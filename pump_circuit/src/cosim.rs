@@ -80,7 +80,7 @@ pub fn jacobi_circuit(
     stats.rejected += p.rejected;
     stats.rhs_evals += p.rhs_evals;
     stats.jac_evals += p.jac_evals;
-    stats.lu_decomps += p.lu_decomps;
+    stats.factorizations += p.factorizations;
     Ok(CircuitTrajectory { samples, stats })
 }
 

@@ -60,12 +60,14 @@ pub fn derivatives_generic<S: Scalar>(
     let [P, P1, P2, xp, vx, y, vy] = *x;
     let [_av, Qp, Pt] = *u;
     let f = flows(p, x, u);
+    // Each cavity's stiffness B / volume depends on a position only: written as a
+    // factor so that its division runs while the flows are computed (latency).
     // (1) inlet cavity
-    let dP = (Qp - f.Q1 - f.Qv - f.Qts - f.Ql - vx * d.As) * p.B / (xp * d.As + p.V);
+    let dP = (Qp - f.Q1 - f.Qv - f.Qts - f.Ql - vx * d.As) * ((xp * d.As + p.V).recip() * p.B);
     // (15) first cavity, above the piston
-    let dP1 = (f.Q1 + vx * d.As - f.Q2) * p.B / (xp * -d.As + p.V1);
+    let dP1 = (f.Q1 + vx * d.As - f.Q2) * ((xp * -d.As + p.V1).recip() * p.B);
     // (17) second cavity, pilot [choice: displacement term as in (1), (15)]
-    let dP2 = (f.Q2 - f.Qtp - vy * d.aP0) * p.B / (y * d.aP0 + p.V2);
+    let dP2 = (f.Q2 - f.Qtp - vy * d.aP0) * ((y * d.aP0 + p.V2).recip() * p.B);
     // (7) main piston
     let Frx = stop(xp, vx, 0.0, p.xmax, p.kc, d.cx);
     let Fmain =
@@ -144,6 +146,41 @@ pub fn jacobian(p: &Params, x: &State, u: &Inputs) -> Jacobians {
     let r = derivatives_generic(p, &xd, &ud);
     let (f, dfdx, dfdu) = split(&r);
     Jacobians { f, dfdx, dfdu }
+}
+
+/// `f = dx/dt`, `df/dx` and the derivative of `f` along an input direction `du`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JacobianAlong {
+    /// `dx/dt`, equal to [`derivatives`].
+    pub f: State,
+    /// `df/dx`.
+    pub dfdx: SMatrix<f64, N_STATES, N_STATES>,
+    /// `(df/du) du`: for input slopes `du` [unit/s], `df/dt` along the input ramp.
+    pub dfdu_du: State,
+}
+
+/// Seeds of [`jacobian_along`]: 7 states, then one input direction.
+const NA: usize = N_STATES + 1;
+
+/// [`derivatives`], `df/dx` and `(df/du) du` in one pass of `Dual<8>` (7 state seeds
+/// and one seed along `du`): what the integrator needs each step, with two lanes
+/// fewer than [`jacobian`]'s full `df/du` (`Dual<10>`).
+#[must_use]
+pub fn jacobian_along(p: &Params, x: &State, u: &Inputs, du: &Inputs) -> JacobianAlong {
+    let ua = u.to_array();
+    let da = du.to_array();
+    let xd: [Dual<NA>; N_STATES] = std::array::from_fn(|i| Dual::var(x[i], i));
+    let ud: [Dual<NA>; N_INPUTS] = std::array::from_fn(|j| {
+        let mut d = Dual::cst(ua[j]);
+        d.eps[N_STATES] = da[j];
+        d
+    });
+    let r = derivatives_generic(p, &xd, &ud);
+    JacobianAlong {
+        f: State::from_fn(|i, _| r[i].re),
+        dfdx: SMatrix::from_fn(|i, j| r[i].eps[j]),
+        dfdu_du: State::from_fn(|i, _| r[i].eps[N_STATES]),
+    }
 }
 
 /// The outputs and their Jacobians `d(outputs)/dx` (7x7), `d(outputs)/du` (7x3);

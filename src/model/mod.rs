@@ -15,8 +15,8 @@ pub mod state;
 pub mod steady;
 
 pub use equations::{
-    derivatives, derivatives_generic, jacobian, output_jacobian, outputs, outputs_generic,
-    Jacobians, N_OUTPUTS,
+    derivatives, derivatives_generic, jacobian, jacobian_along, output_jacobian, outputs,
+    outputs_generic, JacobianAlong, Jacobians, N_OUTPUTS,
 };
 pub use params::{ParamError, ParamSpec, ParamValues, Params, PARAM_SPECS};
 pub use state::{

@@ -4,8 +4,9 @@
 //! embedded 3rd-order error estimate and dense output, on nalgebra fixed-size
 //! matrices: no heap allocation in the step loop.
 //!
-//! Files: [`tableau`] (the published RODAS4 coefficients), `lu` (stack LU with
-//! partial pivoting), `controller` (Gustafsson step-size control), `rodas` (the
+//! Files: [`tableau`] (the published RODAS4 coefficients), `inverse` (the solves
+//! with `W = I/(gamma h) - J`: Gauss-Jordan inverse with partial pivoting, kinematic
+//! rows eliminated), `controller` (Gustafsson step-size control), `rodas` (the
 //! integrator: stages, error norm, landing on `t_end`, failures, dense output).
 //!
 //! Error norm: RMS over `i` of `err_i / (atol_i + rtol max(|y_i|, |y_new_i|))`;
@@ -15,7 +16,7 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 mod controller;
-mod lu;
+mod inverse;
 mod rodas;
 pub mod tableau;
 pub use rodas::Rodas4;
@@ -38,6 +39,13 @@ pub trait OdeSystem<const N: usize> {
         let (j, ft) = self.jacobian(t, y);
         (self.rhs(t, y), j, ft)
     }
+
+    /// Rows whose right-hand side is exactly another state, `f_i(t, y) = y_j` (a
+    /// position whose derivative is a velocity state), as `(i, j)` pairs; no `j` may
+    /// itself be such a row. Their Jacobian rows must be the unit vectors `e_j`. The
+    /// linear solves eliminate them (a 7-state system with two such rows works on a
+    /// 5x5 matrix). An invalid table fails the build. Default: none.
+    const KINEMATIC: &'static [(usize, usize)] = &[];
 }
 
 /// Integrator settings.
@@ -120,8 +128,9 @@ pub struct Stats {
     pub rhs_evals: u64,
     /// Evaluations of the Jacobian.
     pub jac_evals: u64,
-    /// LU decompositions.
-    pub lu_decomps: u64,
+    /// Factorisations (here: inverses) of the iteration matrix `W = I/(gamma h) - J`,
+    /// one per step attempt.
+    pub factorizations: u64,
 }
 
 /// Why an integration stopped. The integrator is then left at its last

@@ -2,15 +2,16 @@
 //! ([`super::tableau`]): 6 stages, order 4 with an embedded order-3 estimate,
 //! stiffly accurate, L-stable, non-autonomous (uses `df/dt`).
 //!
-//! One step: one call of [`OdeSystem::rhs_and_jacobian`] at `(t, y)`, one LU of
-//! `W = I/(gamma h) - J`, five more `f` evaluations, six solves with `W`. After a
+//! One step: one call of [`OdeSystem::rhs_and_jacobian`] at `(t, y)`, one inverse of
+//! `W = I/(gamma h) - J` (condensed by the kinematic rows), five more `f`
+//! evaluations, six solves with `W`. After a
 //! rejected step the linearisation at `(t, y)` is reused (only `W` is refactored).
 //!
 //! Dense output: the 3rd-order continuous extension of Rodas4 (Hairer's `rodas.f`,
 //! `CONTRO`), exact at both ends of the step.
 
 use super::controller::Controller;
-use super::lu::Lu;
+use super::inverse::{Inverse, PlanOf};
 use super::tableau::*;
 use super::{check_rtol, OdeSystem, SolverError, SolverOptions, Stats};
 use nalgebra::{SMatrix, SVector};
@@ -421,30 +422,30 @@ impl<const N: usize> Rodas4<N> {
         let f0: &[f64; N] = &l.f0.data.0[0];
         let ft: &[f64; N] = &l.ft.data.0[0];
         let inv_h = 1.0 / h;
-        self.stats.lu_decomps += 1;
-        let lu = Lu::factor_shifted(&l.jac, inv_h / GAMMA)?;
+        self.stats.factorizations += 1;
+        let plan = &PlanOf::<N, S>::PLAN;
+        let w_inv = Inverse::of_shifted(&l.jac, inv_h / GAMMA, plan)?;
 
-        let k1 = lu.solve_array(&comb(f0, [h * D1], [ft]));
+        let k1 = w_inv.solve_array(&comb(f0, [h * D1], [ft]), plan);
 
         let f2 = eval(sys, t + C2 * h, comb(y, [A21], [&k1]));
-        let k2 = lu.solve_array(&comb(&f2, [h * D2, C21 * inv_h], [ft, &k1]));
+        let k2 = w_inv.solve_array(&comb(&f2, [h * D2, C21 * inv_h], [ft, &k1]), plan);
 
         let f3 = eval(sys, t + C3 * h, comb(y, [A31, A32], [&k1, &k2]));
-        let k3 = lu.solve_array(&comb(
-            &f3,
-            [h * D3, C31 * inv_h, C32 * inv_h],
-            [ft, &k1, &k2],
-        ));
+        let k3 = w_inv.solve_array(
+            &comb(&f3, [h * D3, C31 * inv_h, C32 * inv_h], [ft, &k1, &k2]),
+            plan,
+        );
 
         let f4 = eval(sys, t + C4 * h, comb(y, [A41, A42, A43], [&k1, &k2, &k3]));
         let c4 = [h * D4, C41 * inv_h, C42 * inv_h, C43 * inv_h];
-        let k4 = lu.solve_array(&comb(&f4, c4, [ft, &k1, &k2, &k3]));
+        let k4 = w_inv.solve_array(&comb(&f4, c4, [ft, &k1, &k2, &k3]), plan);
 
         let t1 = t + h;
         let y5 = comb(y, [A51, A52, A53, A54], [&k1, &k2, &k3, &k4]);
         let f5 = eval(sys, t1, y5);
         let c5 = [C51 * inv_h, C52 * inv_h, C53 * inv_h, C54 * inv_h];
-        let k5 = lu.solve_array(&comb(&f5, c5, [&k1, &k2, &k3, &k4]));
+        let k5 = w_inv.solve_array(&comb(&f5, c5, [&k1, &k2, &k3, &k4]), plan);
 
         let y6 = comb(&y5, [1.0], [&k5]);
         let f6 = eval(sys, t1, y6);
@@ -455,7 +456,7 @@ impl<const N: usize> Rodas4<N> {
             C64 * inv_h,
             C65 * inv_h,
         ];
-        let k6 = lu.solve_array(&comb(&f6, c6, [&k1, &k2, &k3, &k4, &k5]));
+        let k6 = w_inv.solve_array(&comb(&f6, c6, [&k1, &k2, &k3, &k4, &k5]), plan);
         self.stats.rhs_evals += 5;
 
         let y_new = comb(&y6, [1.0], [&k6]);
@@ -584,7 +585,7 @@ mod tests {
         s.advance_to(&sys, 1e-320).unwrap();
         assert_eq!((s.t(), s.y()[0]), (1e-320, 1.0));
         assert_eq!(s.h, h);
-        assert_eq!(s.stats().lu_decomps, 0);
+        assert_eq!(s.stats().factorizations, 0);
     }
 
     #[test]
