@@ -27,12 +27,18 @@ impl ODE<f64, [f64; 7]> for S1Ode {
     }
 }
 
+/// Absolute tolerances of the reference [Pa, Pa, Pa, m, m/s, m, m/s]: 1e-10 of a
+/// nominal magnitude, fixed here and not taken from `simulator::NOMINAL`, so that
+/// the reference stays as tight when our integrator's tolerances change (with
+/// velocity tolerances of 1e-10 x 0.9 m/s, Radau5 itself is off by 4e-3 bar in P2).
+const REFERENCE_ATOL: [f64; 7] = [1e-5, 1e-5, 1e-5, 1e-14, 1e-12, 1e-14, 1e-12];
+
 /// The Radau5 solution on the 1 ms grid, integrated piecewise between the ramps'
 /// corners (0.1, 0.12, 1.0, 1.02 s) so that no step straddles a kink of the input.
 fn radau_s1(params: Params) -> Vec<(f64, [f64; 7])> {
     let ode = S1Ode { params };
     let corners: [f64; 6] = [0.0, 0.1, 0.12, 1.0, 1.02, 1.5];
-    let atol: [f64; 7] = std::array::from_fn(|i| 1e-10 * pilot_valve::simulator::NOMINAL[i]);
+    let atol = REFERENCE_ATOL;
     let mut y0: [f64; 7] = model::rest_state(&scenario::s1_inputs(0.0)).into();
     let mut out = vec![(0.0, y0)];
     for w in corners.windows(2) {
@@ -88,13 +94,15 @@ fn rodas4_matches_radau5_on_s1() {
         }
     }
     println!(
-        "max |dP| {:.3e} bar at {:.3} s, |dP1| {:.3e} bar, |dP2| {:.3e} bar, |dx| {:.3e} um, |dy| {:.3e} um",
+        "max |dP| {:.3e} bar at {:.3} s, |dP1| {:.3e} bar, |dP2| {:.3e} bar, |dx| {:.3e} um, |dy| {:.3e} um, |dvx| {:.3e} mm/s, |dvy| {:.3e} mm/s",
         worst[idx::P] * 1e-5,
         worst_t[idx::P],
         worst[idx::P1] * 1e-5,
         worst[idx::P2] * 1e-5,
         worst[idx::X] * 1e6,
-        worst[idx::Y] * 1e6
+        worst[idx::Y] * 1e6,
+        worst[idx::VX] * 1e3,
+        worst[idx::VY] * 1e3
     );
     for (i, name) in [(idx::P, "P"), (idx::P1, "P1"), (idx::P2, "P2")] {
         assert!(
