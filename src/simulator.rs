@@ -26,9 +26,7 @@ pub const NOMINAL: [f64; N_STATES] = [1e5, 1e5, 1e5, 1e-4, 0.9, 1e-4, 0.4];
 /// (spring and cavity stiffness against the moving mass; see [`NOMINAL`]).
 #[must_use]
 pub fn stage_frequencies(p: &Params) -> (f64, f64) {
-    let v = p.values();
-    let a_s = std::f64::consts::PI * v.Ds * v.Ds / 4.0;
-    let a_p0 = std::f64::consts::PI * v.dp * v.dp / 4.0;
+    let (v, a_s, a_p0) = (p.values(), p.d.As, p.d.aP0);
     let k_main = v.kx + a_s * a_s * v.B * (1.0 / v.V + 1.0 / v.V1);
     let k_pilot = v.ky + a_p0 * a_p0 * v.B / v.V2;
     ((k_main / v.ms).sqrt(), (k_pilot / v.my).sqrt())
