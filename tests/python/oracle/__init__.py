@@ -1,0 +1,7 @@
+"""An independent test oracle of the valve: docs/model.md's equations written again in Python
+from the text alone (not from the Rust code), so that a wrong term in the FMU fails a test.
+
+- `params`: the parameters by name, from the FMU's modelDescription.xml start values;
+- `valve`: the flow laws, areas, forces and the seven derivatives (docs/model.md sections 3-7);
+- `integrate`: the equations integrated by SciPy's Radau over piecewise-linear inputs (S1, S3).
+"""
