@@ -86,6 +86,10 @@ def test_every_term_is_seen(case):
     assert not weak, f"terms never above {SHARE} of their equation: {weak}"
 
 
+def fmt(v):
+    return "(" + ", ".join(f"{e:.4g}" for e in v) + ")"
+
+
 def test_derivatives_equal_the_oracle(case):
     name, p, s, u, der, _ = case
     terms = valve.derivative_terms(s, u, p)
@@ -96,7 +100,7 @@ def test_derivatives_equal_the_oracle(case):
         i = int(np.argmax(err))
         worst.append((STATES[j], float(err[i])))
         print(f"{name}: d{STATES[j]}/dt max error {err[i]:.2e} of the scale "
-              f"(FMU {der[j, i]:.6e}, oracle {ref[i]:.6e}, state {s[:, i]}, inputs {u[:, i]})")
+              f"(FMU {der[j, i]:.6e}, oracle {ref[i]:.6e}, at {fmt(s[:, i])}, inputs {fmt(u[:, i])})")
     assert max(e for _, e in worst) <= REL, worst
 
 

@@ -1,0 +1,119 @@
+"""Transients of the FMU against the independent oracle: SciPy's Radau (order 5, implicit,
+independent of the FMU's Rodas4) integrates docs/model.md's equations as written in
+tests/python/oracle/, and the co-simulation FMU (fmpy, its default tolerance, 1 ms
+communication steps) must follow it within 0.01 bar on P, P1 and P2 at every 1 ms point.
+
+Runs: S1 with the defaults (the ramps followed inside each step: set_input_derivatives, so the
+FMU sees the same piecewise-linear av(t) as the oracle), S3 with the defaults (av steps at
+0.1 s and 1.0 s, set between steps), and S1 with the first parameter set and the variant of
+oracle/params.py. The oracle runs at rtol 1e-7, atol 1e-7 times each state's scale (0.01 Pa
+on the pressures): its own error there, against rtol 1e-9, measured 2.2e-6 bar (defaults),
+1.5e-5 bar (first set) and 3.8e-6 bar (variant) on S1; `test_oracle_is_converged` checks the
+defaults against rtol 1e-8 every run. The runs are cached per module (S1 defaults serves two
+tests).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+
+import util
+from oracle import integrate
+from oracle.params import FIRST_SET, VARIANT, Params
+from util import BAR
+
+TOL = 0.01 * BAR
+GRID = np.round(np.arange(round(util.T_END / 1e-3) + 1) * 1e-3, 12)
+PRESSURES = ["P", "P1", "P2"]
+
+# docs/model.md section 9: S1's av, piecewise linear (breakpoints), and S3's steps (a time
+# written twice: the value before, then after)
+S1_AV = [(0.0, util.AV_OPEN), (util.T_CLOSE[0], util.AV_OPEN), (util.T_CLOSE[1], 0.0),
+         (util.T_OPEN[0], 0.0), (util.T_OPEN[1], util.AV_OPEN), (util.T_END, util.AV_OPEN)]
+S3_AV = [(0.0, util.AV_OPEN), (util.T_CLOSE[0], util.AV_OPEN), (util.T_CLOSE[0], 0.0),
+         (util.T_OPEN[0], 0.0), (util.T_OPEN[0], util.AV_OPEN), (util.T_END, util.AV_OPEN)]
+
+
+CASES = {"defaults": {}, "first_set": FIRST_SET, "variant": VARIANT}
+RTOL = 1e-7
+
+
+@pytest.fixture(scope="module")
+def oracle(md):
+    """oracle(case, av, rtol) -> P, P1, P2 (3, 1501) of one oracle run, computed once."""
+    runs = {}
+
+    def get(case, av, rtol=RTOL):
+        key = (case, tuple(av), rtol)
+        if key not in runs:
+            runs[key] = run_oracle(md, av, rtol, **CASES[case])
+        return runs[key]
+
+    return get
+
+
+def run_oracle(md, av, rtol, **params):
+    p = Params.from_model_description(md, **params)
+    t0 = time.perf_counter()
+    y, nfev = integrate.run(p, av, util.QP, 0.0, GRID, rtol=rtol)
+    print(f"oracle (Radau, rtol {rtol:g}): {nfev} RHS evaluations, {time.perf_counter() - t0:.2f} s")
+    return y[:3]
+
+
+def fmu_s1(unzipdir, md, **params):
+    """S1 through fmpy's co-simulation loop, 1 ms steps, ramps inside the steps."""
+    from fmpy import simulate_fmu
+
+    r = simulate_fmu(unzipdir, model_description=md, start_time=0.0, stop_time=util.T_END,
+                     output_interval=1e-3, input=util.s1_input(), set_input_derivatives=True,
+                     start_values=params, output=PRESSURES)
+    return np.array([r[n] for n in PRESSURES]), r["time"]
+
+
+def fmu_s3(unzipdir, md):
+    """S3: av set to 0 before the step from 0.1 s and back to 2e-5 before the one from 1.0 s."""
+    s = util.Slave(unzipdir, md, name="oracle_s3")
+    try:
+        s.init(av=util.AV_OPEN, Qp=util.QP, Pt=0.0)
+        out = [s.get(*PRESSURES)]
+        for k in range(len(GRID) - 1):
+            if k == 100:
+                s.set(av=0.0)
+            elif k == 1000:
+                s.set(av=util.AV_OPEN)
+            s.step(1e-3, t=GRID[k])
+            out.append(s.get(*PRESSURES))
+    finally:
+        s.free()
+    return np.array(out).T
+
+
+def compare(name, got, ref):
+    d = np.abs(got - ref)
+    for j, n in enumerate(PRESSURES):
+        i = int(np.argmax(d[j]))
+        print(f"{name}: max |d{n}| = {d[j, i] / BAR:.2e} bar at t = {GRID[i]:.3f} s "
+              f"(FMU {got[j, i] / BAR:.4f}, oracle {ref[j, i] / BAR:.4f} bar)")
+    assert np.all(np.isfinite(got)) and np.all(np.isfinite(ref))
+    assert d.max() <= TOL, f"{name}: {d.max() / BAR:.4f} bar > {TOL / BAR} bar"
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_s1_follows_the_oracle(unzipdir, md, oracle, case):
+    got, t = fmu_s1(unzipdir, md, **CASES[case])
+    assert np.allclose(t, GRID, rtol=0, atol=1e-9)
+    compare(f"S1 {case}", got, oracle(case, S1_AV))
+
+
+def test_s3_follows_the_oracle(unzipdir, md, oracle):
+    compare("S3 defaults", fmu_s3(unzipdir, md), oracle("defaults", S3_AV))
+
+
+def test_oracle_is_converged(oracle):
+    """The oracle's own error at RTOL, against RTOL / 10, is far below the tolerance."""
+    d = np.abs(oracle("defaults", S1_AV) - oracle("defaults", S1_AV, rtol=RTOL / 10)).max()
+    print(f"S1 defaults, Radau rtol {RTOL:g} vs {RTOL / 10:g}: {d / BAR:.2e} bar")
+    assert d <= TOL / 20
