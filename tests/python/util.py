@@ -7,6 +7,7 @@ convert for messages and tolerances.
 
 from __future__ import annotations
 
+import itertools
 import math
 import subprocess
 from dataclasses import dataclass, asdict
@@ -279,6 +280,64 @@ class LogCapture:
         return "\n".join(f"[{s}] {c}: {m}" for s, c, m in self.messages)
 
 
+# fmpy's addLoggerProxy (fmpy/logging/logging.c) formats the FMU's printf-style messages in C
+# and passes them on through ONE process-wide pointer to a Python callback (a static, replaced
+# at every call); fmpy's own default callbacks (every instance made without callbacks, as by
+# simulate_fmu) go through the same proxy. A ctypes callback made per instance and registered
+# there dangles once that instance's Python objects are gone, and the next message of any
+# instance calls freed memory (SIGSEGV). So the proxy only ever gets _LOG_CALLBACKS's logger,
+# created once and kept for the process's life; it hands a message to the logger registered
+# for its instance (by the componentEnvironment the instance was created with) or, for any
+# other instance, to fmpy's default printLogMessage.
+_LOGGERS: dict[int, object] = {}
+_LOG_KEYS = itertools.count(1)
+_LOG_CALLBACKS = None  # (logger, allocateMemory, freeMemory) ctypes callbacks, never freed
+
+
+def _dispatch_log(env, instance_name, status, category, message):
+    logger = _LOGGERS.get(env or 0)
+    if logger is None:
+        from fmpy.fmi1 import printLogMessage
+
+        logger = printLogMessage
+    logger(env, instance_name, status, category, message)
+
+
+def logged_callbacks(logger):
+    """fmi2CallbackFunctions whose messages reach `logger` (formatted by fmpy's C proxy), and
+    the key that unregisters it (`release_logger`) once its instance is freed."""
+    global _LOG_CALLBACKS
+    from ctypes import byref
+
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (
+        fmi2CallbackAllocateMemoryTYPE,
+        fmi2CallbackFreeMemoryTYPE,
+        fmi2CallbackFunctions,
+        fmi2CallbackLoggerTYPE,
+    )
+    from fmpy.logging import addLoggerProxy
+
+    if _LOG_CALLBACKS is None:
+        _LOG_CALLBACKS = (
+            fmi2CallbackLoggerTYPE(_dispatch_log),
+            fmi2CallbackAllocateMemoryTYPE(calloc),
+            fmi2CallbackFreeMemoryTYPE(free),
+        )
+    key = next(_LOG_KEYS)
+    _LOGGERS[key] = logger
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger, callbacks.allocateMemory, callbacks.freeMemory = _LOG_CALLBACKS
+    callbacks.componentEnvironment = key
+    addLoggerProxy(byref(callbacks))  # the proxy's pointer: _dispatch_log, always alive
+    return callbacks, key
+
+
+def release_logger(key):
+    """Later messages of that instance (there should be none) go to fmpy's printLogMessage."""
+    _LOGGERS.pop(key, None)
+
+
 class Slave:
     """A manual co-simulation loop over one instance of the FMU (fmpy FMU2Slave).
 
@@ -286,16 +345,7 @@ class Slave:
     """
 
     def __init__(self, unzipdir, md, name="pv", logger=None, debug_logging=False):
-        from ctypes import byref
-
-        from fmpy import calloc, free
-        from fmpy.fmi2 import (
-            FMU2Slave,
-            fmi2CallbackAllocateMemoryTYPE,
-            fmi2CallbackFreeMemoryTYPE,
-            fmi2CallbackFunctions,
-            fmi2CallbackLoggerTYPE,
-        )
+        from fmpy.fmi2 import FMU2Slave
 
         self.md = md
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
@@ -305,16 +355,7 @@ class Slave:
             modelIdentifier=md.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        callbacks = None
-        if logger is not None:
-            callbacks = fmi2CallbackFunctions()
-            callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-            callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-            callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-            from fmpy.logging import addLoggerProxy
-
-            # formats the FMU's "%s" + arguments in C before the Python callback sees it
-            addLoggerProxy(byref(callbacks))
+        callbacks, self._log_key = (None, None) if logger is None else logged_callbacks(logger)
         self.fmu.instantiate(callbacks=callbacks, loggingOn=debug_logging)
         self.t = 0.0
 
@@ -348,6 +389,8 @@ class Slave:
         except Exception:
             pass
         self.fmu.freeInstance()
+        if self._log_key is not None:
+            release_logger(self._log_key)
 
 
 def linear_fit(x, y):
