@@ -116,3 +116,17 @@ def test_flows_equal_the_oracle(case):
         worst.append((n, float(err[i])))
         print(f"{name}: {n} max error {err[i]:.2e} relative (FMU {out[k, i]:.6e}, oracle {q[n][i]:.6e})")
     assert max(e for _, e in worst) <= REL, worst
+
+
+def test_one_state_on_floats_equals_the_array_evaluation(case):
+    """The integrator evaluates the oracle on Python floats (math), this file on numpy arrays:
+    the same formulas, so the two agree to rounding (1e-12 of the scale) at every sample."""
+    _, p, s, u, _, _ = case
+    k = range(0, N, 10)
+    ref = valve.rhs(s[:, k], u[:, k], p)
+    scale = np.maximum(valve.rhs_scales(s[:, k], u[:, k], p), 1e-300)
+    one = np.array([valve.rhs([float(e) for e in s[:, i]], [float(e) for e in u[:, i]], p)
+                    for i in k]).T
+    err = np.abs(one - ref) / scale
+    print(f"floats vs arrays: max {err.max():.2e} of the scale")
+    assert err.max() <= 1e-12

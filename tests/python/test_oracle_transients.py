@@ -6,11 +6,10 @@ communication steps) must follow it within 0.01 bar on P, P1 and P2 at every 1 m
 Runs: S1 with the defaults (the ramps followed inside each step: set_input_derivatives, so the
 FMU sees the same piecewise-linear av(t) as the oracle), S3 with the defaults (av steps at
 0.1 s and 1.0 s, set between steps), and S1 with the first parameter set and the variant of
-oracle/params.py. The oracle runs at rtol 1e-7, atol 1e-7 times each state's scale (0.01 Pa
-on the pressures): its own error there, against rtol 1e-9, measured 2.2e-6 bar (defaults),
-1.5e-5 bar (first set) and 3.8e-6 bar (variant) on S1; `test_oracle_is_converged` checks the
-defaults against rtol 1e-8 every run. The runs are cached per module (S1 defaults serves two
-tests).
+oracle/params.py. The oracle runs at rtol 1e-7, atol 1e-7 times each state's scale
+(integrate.ATOL_SCALE: 0.01 Pa on the pressures); `test_oracle_is_converged` bounds its own
+error on each S1 run by the change to rtol 1e-8 (measured 1.8e-6 bar with the defaults), which
+must stay below a twentieth of the tolerance. The runs are cached per module.
 """
 
 from __future__ import annotations
@@ -112,8 +111,9 @@ def test_s3_follows_the_oracle(unzipdir, md, oracle):
     compare("S3 defaults", fmu_s3(unzipdir, md), oracle("defaults", S3_AV))
 
 
-def test_oracle_is_converged(oracle):
+@pytest.mark.parametrize("case", list(CASES))
+def test_oracle_is_converged(oracle, case):
     """The oracle's own error at RTOL, against RTOL / 10, is far below the tolerance."""
-    d = np.abs(oracle("defaults", S1_AV) - oracle("defaults", S1_AV, rtol=RTOL / 10)).max()
-    print(f"S1 defaults, Radau rtol {RTOL:g} vs {RTOL / 10:g}: {d / BAR:.2e} bar")
+    d = np.abs(oracle(case, S1_AV) - oracle(case, S1_AV, rtol=RTOL / 10)).max()
+    print(f"S1 {case}, Radau rtol {RTOL:g} vs {RTOL / 10:g}: {d / BAR:.2e} bar")
     assert d <= TOL / 20

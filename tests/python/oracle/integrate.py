@@ -14,10 +14,12 @@ from scipy.integrate import solve_ivp
 
 from . import valve
 
-# Absolute tolerance per state at rtol = 1: the FMU's nominal scales (1e5 Pa for the pressures,
-# 1e-4 m for the lifts, and the velocities' as the lifts' times each stage's natural frequency),
-# so that no state's error is judged on a scale it never reaches.
-ATOL_SCALE = np.array([1e5, 1e5, 1e5, 1e-4, 3.4, 1e-4, 0.75])
+# Absolute tolerance per state at rtol = 1 [SI]: 1 bar on the pressures (S1 reaches 7 to 165
+# bar), 0.1 mm on the lifts (the FMU's nominal; S1 lifts x to 0.14 mm, y to 0.05 mm) and 0.1 m/s
+# on the velocities (S1's peaks: |vx| 0.03 m/s, |vy| 0.07 m/s with the first set): each at or
+# above the state's size in S1, so that the absolute floor never loosens the relative control
+# where the state matters.
+ATOL_SCALE = np.array([1e5, 1e5, 1e5, 1e-4, 0.1, 1e-4, 0.1])
 
 
 def segments(breakpoints):
@@ -43,7 +45,10 @@ def run(p, av_breakpoints, Qp, Pt, t_eval, rtol=1e-8, s0=None):
         slope = (v1 - v0) / (t1 - t0)
 
         def f(t, z, t0=t0, v0=v0, slope=slope):
-            return valve.rhs(z, (v0 + slope * (t - t0), Qp, Pt), p)
+            u = (v0 + slope * (t - t0), Qp, Pt)
+            if z.shape[1] == 1:  # one state: evaluated on floats (valve.py), 10x faster
+                return np.array(valve.rhs([float(e) for e in z[:, 0]], u, p))[:, None]
+            return valve.rhs(z, u, p)
 
         inside = (t_eval >= t0) & (t_eval < t1)
         te = np.append(t_eval[inside], t1)  # t1 last: the next segment starts from it
