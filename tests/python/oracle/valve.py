@@ -133,8 +133,9 @@ def flows(s, u, p, a=None):
 
 
 def stop(q, v, lo, hi, k, c):
-    """Seat and stroke stops (section 6): max(0, -k (q - lo) - c v) below lo,
-    min(0, -k (q - hi) - c v) above hi, 0 between; a stop pushes back and never pulls."""
+    """Seat and stroke stops (section 6): max(0, -k (q - lo) - c v) for q < lo,
+    min(0, -k (q - hi) - c v) for q > hi, 0 for lo <= q <= hi (on a stop too): a stop pushes
+    back and never pulls."""
     m = _ops(q)
     below = m.maximum(0.0, -k * (q - lo) - c * v)
     above = m.minimum(0.0, -k * (q - hi) - c * v)
