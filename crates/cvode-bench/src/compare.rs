@@ -1,0 +1,176 @@
+//! One scenario compared: the tight reference and its cross-check, the CS run at the
+//! FMU's default tolerance, the CVODE sweep over rtol with both Jacobians, each timed
+//! best of N and scored against the reference on the communication grid.
+
+use crate::cvode_run::{self, Jacobian, Nominals, Stats};
+use crate::fmu::Fmi2;
+use crate::scenario::Scenario;
+use crate::sundials::Cvode;
+use valve::datasheet::BAR;
+
+/// The reference: CVODE at this rtol with the FMU's exact Jacobian. Independent of the
+/// integrator under test (the FMU's Rodas4), and unlike it not floored at rtol 1e-9.
+pub const REF_RTOL: f64 = 1e-12;
+/// The cross-check of the reference: the FMU's own Co-Simulation at its tightest
+/// tolerance (`valve::simulator::MIN_RTOL`; a tighter request is raised to it).
+pub const CHECK_RTOL: f64 = 1e-9;
+
+/// Largest absolute differences over the grid of `P`, `P1`, `P2` [bar].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Errors {
+    pub p: f64,
+    pub p1: f64,
+    pub p2: f64,
+}
+
+impl Errors {
+    #[must_use]
+    pub fn between(a: &[[f64; 3]], b: &[[f64; 3]]) -> Errors {
+        let mut m = [0.0_f64; 3];
+        if a.len() != b.len() {
+            return Errors::nan();
+        }
+        for (x, y) in a.iter().zip(b) {
+            for i in 0..3 {
+                // NaN-propagating max: a NaN anywhere makes the error NaN.
+                let d = (x[i] - y[i]).abs() / BAR;
+                m[i] = if d.is_nan() || m[i].is_nan() {
+                    f64::NAN
+                } else {
+                    m[i].max(d)
+                };
+            }
+        }
+        Errors {
+            p: m[0],
+            p1: m[1],
+            p2: m[2],
+        }
+    }
+
+    fn nan() -> Errors {
+        Errors {
+            p: f64::NAN,
+            p1: f64::NAN,
+            p2: f64::NAN,
+        }
+    }
+
+    #[must_use]
+    pub fn finite(&self) -> bool {
+        self.p.is_finite() && self.p1.is_finite() && self.p2.is_finite()
+    }
+}
+
+/// One CVODE run of the sweep.
+#[derive(Clone, Debug)]
+pub struct CvRow {
+    pub jac: Jacobian,
+    pub rtol: f64,
+    pub time: f64,
+    pub stats: Stats,
+    pub err: Errors,
+}
+
+/// Everything measured on one scenario.
+#[derive(Clone, Debug)]
+pub struct Comparison {
+    pub scenario: Scenario,
+    /// The CS run at CHECK_RTOL against the reference.
+    pub ref_agreement: Errors,
+    pub cs_time: f64,
+    pub cs_err: Errors,
+    pub rows: Vec<CvRow>,
+}
+
+impl Comparison {
+    /// The fastest CVODE run with `jac` (either if None) whose max |dP| is at most the
+    /// CS run's.
+    #[must_use]
+    pub fn matched(&self, jac: Option<Jacobian>) -> Option<&CvRow> {
+        self.rows
+            .iter()
+            .filter(|r| jac.is_none_or(|j| r.jac == j) && r.err.p <= self.cs_err.p)
+            .min_by(|a, b| a.time.total_cmp(&b.time))
+    }
+}
+
+/// What to run.
+pub struct Setup<'a> {
+    pub cv: &'a Cvode,
+    pub api: &'a Fmi2,
+    pub runs: usize,
+    pub rtols: &'a [f64],
+    pub nominals: Nominals,
+}
+
+/// The smallest time of `runs` runs of `f` (each returns its time first) and the last
+/// run's other results (every run computes the same numbers).
+fn best<T>(
+    runs: usize,
+    mut f: impl FnMut() -> Result<(f64, T), String>,
+) -> Result<(f64, T), String> {
+    let (mut t, mut v) = f()?;
+    for _ in 1..runs {
+        let (t2, v2) = f()?;
+        t = t.min(t2);
+        v = v2;
+    }
+    Ok((t, v))
+}
+
+pub fn compare(s: &Setup, sc: &Scenario) -> Result<Comparison, String> {
+    let mut reference = Vec::new();
+    let mut traj = Vec::new();
+    let cvode = |rtol, jac, out: &mut Vec<[f64; 3]>| {
+        cvode_run::run(s.cv, s.api, sc, rtol, jac, s.nominals, out)
+    };
+    cvode(REF_RTOL, Jacobian::Directional, &mut reference)
+        .map_err(|e| format!("{}: reference: {e}", sc.name))?;
+    crate::cs::run(s.api, sc, Some(CHECK_RTOL), &mut traj)
+        .map_err(|e| format!("{}: CS at rtol {CHECK_RTOL:e}: {e}", sc.name))?;
+    let ref_agreement = Errors::between(&traj, &reference);
+    let (cs_time, ()) = best(s.runs, || {
+        crate::cs::run(s.api, sc, None, &mut traj).map(|t| (t, ()))
+    })
+    .map_err(|e| format!("{}: CS: {e}", sc.name))?;
+    let cs_err = Errors::between(&traj, &reference);
+    let mut rows = Vec::new();
+    for jac in [Jacobian::DifferenceQuotient, Jacobian::Directional] {
+        for &rtol in s.rtols {
+            let (time, stats) = best(s.runs, || cvode(rtol, jac, &mut traj))
+                .map_err(|e| format!("{}: {} rtol {rtol:e}: {e}", sc.name, jac.label()))?;
+            let err = Errors::between(&traj, &reference);
+            rows.push(CvRow {
+                jac,
+                rtol,
+                time,
+                stats,
+                err,
+            });
+        }
+    }
+    Ok(Comparison {
+        scenario: sc.clone(),
+        ref_agreement,
+        cs_time,
+        cs_err,
+        rows,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn errors_are_the_largest_differences_in_bar_and_nan_sticks() {
+        let a = [[0.0, 0.0, 0.0], [2.0 * BAR, 1.0, -3.0 * BAR]];
+        let b = [[0.5 * BAR, 0.0, 0.0], [2.0 * BAR, 1.0, 0.0]];
+        let e = Errors::between(&a, &b);
+        assert_eq!((e.p, e.p1, e.p2), (0.5, 0.0, 3.0));
+        let c = [[f64::NAN, 0.0, 0.0], [2.0 * BAR, 1.0, -3.0 * BAR]];
+        assert!(Errors::between(&c, &b).p.is_nan());
+        assert!(!Errors::between(&a, &b[..1]).finite(), "lengths differ");
+    }
+}

@@ -1,0 +1,187 @@
+//! The valve FMU's Co-Simulation against SUNDIALS CVODE integrating the same FMU through
+//! its Model Exchange interface (issue 15), in one run, on S1 and the data-sheet
+//! scenarios; see `--help`. Exit status 0: every sanity check passed; 1: one failed;
+//! 2: bad arguments or a library that cannot be opened.
+
+mod checks;
+mod compare;
+mod cs;
+mod cvode_run;
+mod fmu;
+mod report;
+mod scenario;
+mod sundials;
+
+use cvode_run::Nominals;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+usage: cvode_bench [--quick] [--runs N] [--fmu LIB] [--cvode LIB] [--nominals xml|integrator]
+                   [--scenario NAME] [--tables]
+
+Times the valve FMU (LIB: its binaries/linux64/pilot_valve.so, default the
+libpilot_valve.so beside this executable: cargo build --release -p pilot_valve)
+through Co-Simulation at its default tolerance and through Model Exchange
+integrated by SUNDIALS CVODE (BDF, dense; its difference-quotient Jacobian and
+the FMU's directional derivatives) over a sweep of rtol, on S1 and the
+data-sheet scenarios (S1 at 50, 200, 315 bar; S3), inputs held over 1 ms steps;
+scores all against CVODE at rtol 1e-12 and prints the ratio at matched accuracy.
+
+  --quick      0.2 s of S1 and of S1 at 315 bar, rtol 1e-4, 1e-6, 1e-8, one run
+               each: checks that it works and that the numbers are sane
+  --runs N     best of N runs per configuration (default 5; --quick: 1)
+  --cvode LIB  libsundials_cvode.so (default: found by the dynamic loader)
+  --nominals   the absolute tolerances rtol * nominal: xml (default) the
+               modelDescription's, as an importer reads them; integrator the
+               FMU's own integrator's (valve::simulator::NOMINAL)
+  --scenario NAME  only this one: S1, \"S1 50 bar\", \"S1 200 bar\", \"S1 315 bar\", S3
+  --tables     print every scenario's table (default: S1's and the summary)";
+
+struct Args {
+    quick: bool,
+    runs: Option<usize>,
+    fmu: Option<PathBuf>,
+    cvode: Option<String>,
+    nominals: Nominals,
+    tables: bool,
+    only: Option<String>,
+}
+
+fn parse() -> Result<Args, String> {
+    let mut a = Args {
+        quick: false,
+        runs: None,
+        fmu: None,
+        cvode: None,
+        nominals: Nominals::ModelDescription,
+        tables: false,
+        only: None,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(arg) = it.next() {
+        let mut value = |what: &str| it.next().ok_or(format!("{arg} needs {what}"));
+        match arg.as_str() {
+            "--quick" => a.quick = true,
+            "--tables" => a.tables = true,
+            "--runs" => {
+                let v = value("a number")?;
+                a.runs = Some(
+                    v.parse()
+                        .ok()
+                        .filter(|&n| n > 0)
+                        .ok_or(format!("--runs {v}"))?,
+                );
+            }
+            "--fmu" => a.fmu = Some(value("a path")?.into()),
+            "--cvode" => a.cvode = Some(value("a path")?),
+            "--scenario" => a.only = Some(value("a name")?),
+            "--nominals" => {
+                a.nominals = match value("xml or integrator")?.as_str() {
+                    "xml" => Nominals::ModelDescription,
+                    "integrator" => Nominals::Integrator,
+                    v => return Err(format!("--nominals {v}: xml or integrator")),
+                }
+            }
+            "-h" | "--help" => return Err(String::new()),
+            _ => return Err(format!("unknown argument {arg}")),
+        }
+    }
+    Ok(a)
+}
+
+fn default_fmu() -> PathBuf {
+    let exe = std::env::current_exe().unwrap_or_default();
+    exe.with_file_name("libpilot_valve.so")
+}
+
+fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "unknown".into())
+}
+
+fn main() -> ExitCode {
+    let args = match parse() {
+        Ok(a) => a,
+        Err(e) if e.is_empty() => {
+            println!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("{e}\n{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    let fmu_path = args.fmu.clone().unwrap_or_else(default_fmu);
+    let libs = sundials::Cvode::load(args.cvode.as_deref())
+        .and_then(|cv| fmu::Fmi2::load(&fmu_path).map(|api| (cv, api)));
+    let (cv, api) = match libs {
+        Ok(l) => l,
+        Err(e) => {
+            eprintln!("cvode_bench: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let (t_end, rtols, runs): (f64, Vec<f64>, usize) = if args.quick {
+        (0.2, vec![1e-4, 1e-6, 1e-8], args.runs.unwrap_or(1))
+    } else {
+        let sweep = (0..=12)
+            .map(|k| 10f64.powf(-4.0 - 0.5 * f64::from(k)))
+            .collect();
+        (scenario::FULL_END, sweep, args.runs.unwrap_or(5))
+    };
+    let mut scenarios = scenario::all(t_end);
+    if args.quick {
+        scenarios.retain(|s| s.name == "S1" || s.name == "S1 315 bar");
+    }
+    if let Some(only) = &args.only {
+        scenarios.retain(|s| &s.name == only);
+        if scenarios.is_empty() {
+            eprintln!("no scenario named {only:?}\n{USAGE}");
+            return ExitCode::from(2);
+        }
+    }
+    println!(
+        "cvode_bench: FMU {}, {}, atol = rtol * {} nominals; load average {}",
+        fmu_path.display(),
+        args.cvode.as_deref().unwrap_or(sundials::LIBRARY),
+        match args.nominals {
+            Nominals::ModelDescription => "modelDescription",
+            Nominals::Integrator => "the FMU integrator's",
+        },
+        load_average()
+    );
+    let setup = compare::Setup {
+        cv: &cv,
+        api: &api,
+        runs,
+        rtols: &rtols,
+        nominals: args.nominals,
+    };
+    let mut done = Vec::new();
+    let mut failed = Vec::new();
+    for sc in &scenarios {
+        match compare::compare(&setup, sc) {
+            Ok(c) => {
+                if args.tables || args.quick || done.is_empty() {
+                    report::table(&c, runs);
+                }
+                failed.extend(checks::failures(&c));
+                done.push(c);
+            }
+            Err(e) => failed.push(e),
+        }
+    }
+    report::summary(&done);
+    println!("load average at the end {}", load_average());
+    if failed.is_empty() {
+        println!("checks passed (errors finite, tight rtol better than loose, references agree)");
+        ExitCode::SUCCESS
+    } else {
+        for f in &failed {
+            eprintln!("FAILED: {f}");
+        }
+        ExitCode::from(1)
+    }
+}
