@@ -2,7 +2,8 @@
 //! FMU's default tolerance, the CVODE sweep over rtol with both Jacobians, each timed
 //! best of N and scored against the reference on the communication grid.
 
-use crate::cvode_run::{self, Jacobian, Nominals, Stats};
+use crate::clock::{Clock, Elapsed};
+use crate::cvode_run::{self, Jacobian, Options, Stats};
 use crate::fmu::Fmi2;
 use crate::scenario::Scenario;
 use crate::sundials::Cvode;
@@ -67,7 +68,7 @@ impl Errors {
 pub struct CvRow {
     pub jac: Jacobian,
     pub rtol: f64,
-    pub time: f64,
+    pub time: Elapsed,
     pub stats: Stats,
     pub err: Errors,
 }
@@ -78,20 +79,20 @@ pub struct Comparison {
     pub scenario: Scenario,
     /// The CS run at CHECK_RTOL against the reference.
     pub ref_agreement: Errors,
-    pub cs_time: f64,
+    pub cs_time: Elapsed,
     pub cs_err: Errors,
     pub rows: Vec<CvRow>,
 }
 
 impl Comparison {
-    /// The fastest CVODE run with `jac` (either if None) whose max |dP| is at most the
-    /// CS run's.
+    /// The fastest CVODE run by `clock` with `jac` (either if None) whose max |dP| is at
+    /// most the CS run's.
     #[must_use]
-    pub fn matched(&self, jac: Option<Jacobian>) -> Option<&CvRow> {
+    pub fn matched(&self, jac: Option<Jacobian>, clock: Clock) -> Option<&CvRow> {
         self.rows
             .iter()
             .filter(|r| jac.is_none_or(|j| r.jac == j) && r.err.p <= self.cs_err.p)
-            .min_by(|a, b| a.time.total_cmp(&b.time))
+            .min_by(|a, b| a.time.of(clock).total_cmp(&b.time.of(clock)))
     }
 }
 
@@ -101,15 +102,15 @@ pub struct Setup<'a> {
     pub api: &'a Fmi2,
     pub runs: usize,
     pub rtols: &'a [f64],
-    pub nominals: Nominals,
+    pub opts: Options,
 }
 
-/// The smallest time of `runs` runs of `f` (each returns its time first) and the last
+/// The smallest times (each clock) of `runs` runs of `f` (each returns its times first) and the last
 /// run's other results (every run computes the same numbers).
 fn best<T>(
     runs: usize,
-    mut f: impl FnMut() -> Result<(f64, T), String>,
-) -> Result<(f64, T), String> {
+    mut f: impl FnMut() -> Result<(Elapsed, T), String>,
+) -> Result<(Elapsed, T), String> {
     let (mut t, mut v) = f()?;
     for _ in 1..runs {
         let (t2, v2) = f()?;
@@ -123,7 +124,7 @@ pub fn compare(s: &Setup, sc: &Scenario) -> Result<Comparison, String> {
     let mut reference = Vec::new();
     let mut traj = Vec::new();
     let cvode = |rtol, jac, out: &mut Vec<[f64; 3]>| {
-        cvode_run::run(s.cv, s.api, sc, rtol, jac, s.nominals, out)
+        cvode_run::run(s.cv, s.api, sc, rtol, jac, s.opts, out)
     };
     cvode(REF_RTOL, Jacobian::Directional, &mut reference)
         .map_err(|e| format!("{}: reference: {e}", sc.name))?;

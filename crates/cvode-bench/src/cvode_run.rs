@@ -7,16 +7,18 @@
 //! - the inputs are set at each communication point and held; where they change the
 //!   master handles the discontinuity as an external event: fmi2EnterEventMode, set them,
 //!   event iteration, fmi2EnterContinuousTimeMode and CVodeReInit (CVODE's history
-//!   belongs to the old right-hand side); each step ends exactly on the point (stop time);
+//!   belongs to the old right-hand side; [`Options::restart`] false skips the ReInit and
+//!   leaves the jump to CVODE's error control); each step ends exactly on the point (stop
+//!   time);
 //! - fmi2CompletedIntegratorStep at every communication point;
 //! - `atol_i = rtol * nominal_i`, the nominals an importer reads (see [`Nominals`]).
 
+use crate::clock::{Elapsed, Timer};
 use crate::fmu::{Fmi2, Instance};
 use crate::scenario::{Scenario, DT};
 use crate::sundials::*;
 use fmi2_layer::types::*;
 use std::ffi::{c_int, c_long, c_void};
-use std::time::Instant;
 use valve::fmu::me::{nominals, DERIVATIVE_VRS, STATE_VRS};
 
 const NX: usize = STATE_VRS.len();
@@ -57,6 +59,14 @@ impl Nominals {
             Nominals::Integrator => valve::simulator::NOMINAL,
         }
     }
+}
+
+/// How CVODE is set up, beyond rtol and the Jacobian.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Options {
+    pub nominals: Nominals,
+    /// CVodeReInit where the inputs change.
+    pub restart: bool,
 }
 
 /// CVODE's counters over a run (summed over the restarts at input changes).
@@ -194,7 +204,7 @@ unsafe fn add_stats(cv: &Cvode, mem: *mut c_void, s: &mut Stats) {
     s.error_test_fails += get(cv.CVodeGetNumErrTestFails);
 }
 
-/// One run of `sc` at `rtol`: the time from fmi2ExitInitializationMode to the last point
+/// One run of `sc` at `rtol`: the times from fmi2ExitInitializationMode to the last point
 /// [s], CVODE's counters, and `[P, P1, P2]` at every point `k * DT` in `out`.
 pub fn run(
     cv: &Cvode,
@@ -202,9 +212,9 @@ pub fn run(
     sc: &Scenario,
     rtol: f64,
     jac: Jacobian,
-    nominals: Nominals,
+    opts: Options,
     out: &mut Vec<[f64; 3]>,
-) -> Result<(f64, Stats), String> {
+) -> Result<(Elapsed, Stats), String> {
     let inst = Instance::new(api, fmi2Type::fmi2ModelExchange, sc, None)?;
     let c = inst.c;
     let mut o = Objects {
@@ -241,11 +251,11 @@ pub fn run(
         let y = (cv.N_VGetArrayPointer)(o.y);
         let pressures = || [*y, *y.add(1), *y.add(2)];
         let atol = std::slice::from_raw_parts_mut((cv.N_VGetArrayPointer)(o.atol), NX);
-        for (a, nom) in atol.iter_mut().zip(nominals.values()) {
+        for (a, nom) in atol.iter_mut().zip(opts.nominals.values()) {
             *a = rtol * nom;
         }
 
-        let t0 = Instant::now();
+        let t0 = Timer::start();
         inst.check((api.exit_init)(c), "fmi2ExitInitializationMode")?;
         inst.event_iteration()?;
         inst.check((api.enter_ct)(c), "fmi2EnterContinuousTimeMode")?;
@@ -291,9 +301,11 @@ pub fn run(
                 inst.set_inputs(u)?;
                 inst.event_iteration()?;
                 inst.check((api.enter_ct)(c), "fmi2EnterContinuousTimeMode")?;
-                add_stats(cv, mem, &mut stats);
-                stats.restarts += 1;
-                ok((cv.CVodeReInit)(mem, ta, o.y), "CVodeReInit")?;
+                if opts.restart {
+                    add_stats(cv, mem, &mut stats);
+                    stats.restarts += 1;
+                    ok((cv.CVodeReInit)(mem, ta, o.y), "CVodeReInit")?;
+                }
                 u_prev = u;
             } else {
                 inst.set_inputs(u)?;
@@ -317,7 +329,7 @@ pub fn run(
             }
             out.push(pressures());
         }
-        let dt = t0.elapsed().as_secs_f64();
+        let dt = t0.elapsed();
         add_stats(cv, mem, &mut stats);
         Ok((dt, stats))
     }

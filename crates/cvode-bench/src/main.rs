@@ -4,6 +4,7 @@
 //! 2: bad arguments or a library that cannot be opened.
 
 mod checks;
+mod clock;
 mod compare;
 mod cs;
 mod cvode_run;
@@ -12,13 +13,14 @@ mod report;
 mod scenario;
 mod sundials;
 
-use cvode_run::Nominals;
+use clock::Clock;
+use cvode_run::{Nominals, Options};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 const USAGE: &str = "\
 usage: cvode_bench [--quick] [--runs N] [--fmu LIB] [--cvode LIB] [--nominals xml|integrator]
-                   [--scenario NAME] [--tables]
+                   [--no-restart] [--clock cpu|wall] [--scenario NAME] [--tables]
 
 Times the valve FMU (LIB: its binaries/linux64/pilot_valve.so, default the
 libpilot_valve.so beside this executable: cargo build --release -p pilot_valve)
@@ -35,6 +37,11 @@ scores all against CVODE at rtol 1e-12 and prints the ratio at matched accuracy.
   --nominals   the absolute tolerances rtol * nominal: xml (default) the
                modelDescription's, as an importer reads them; integrator the
                FMU's own integrator's (valve::simulator::NOMINAL)
+  --no-restart no CVodeReInit where the held inputs jump (default: one at each
+               jump, after fmi2EnterEventMode; CVODE's history is of the old RHS)
+  --clock      which best-of-N time ranks the runs and gives the ratio: cpu
+               (default) the thread's CPU time, which other processes on the
+               cores do not inflate, or wall; the tables print both
   --scenario NAME  only this one: S1, \"S1 50 bar\", \"S1 200 bar\", \"S1 315 bar\", S3
   --tables     print every scenario's table (default: S1's and the summary)";
 
@@ -46,6 +53,8 @@ struct Args {
     nominals: Nominals,
     tables: bool,
     only: Option<String>,
+    restart: bool,
+    clock: Clock,
 }
 
 fn parse() -> Result<Args, String> {
@@ -57,6 +66,8 @@ fn parse() -> Result<Args, String> {
         nominals: Nominals::ModelDescription,
         tables: false,
         only: None,
+        restart: true,
+        clock: Clock::Cpu,
     };
     let mut it = std::env::args().skip(1);
     while let Some(arg) = it.next() {
@@ -64,6 +75,14 @@ fn parse() -> Result<Args, String> {
         match arg.as_str() {
             "--quick" => a.quick = true,
             "--tables" => a.tables = true,
+            "--no-restart" => a.restart = false,
+            "--clock" => {
+                a.clock = match value("cpu or wall")?.as_str() {
+                    "cpu" => Clock::Cpu,
+                    "wall" => Clock::Wall,
+                    v => return Err(format!("--clock {v}: cpu or wall")),
+                }
+            }
             "--runs" => {
                 let v = value("a number")?;
                 a.runs = Some(
@@ -143,12 +162,17 @@ fn main() -> ExitCode {
         }
     }
     println!(
-        "cvode_bench: FMU {}, {}, atol = rtol * {} nominals; load average {}",
+        "cvode_bench: FMU {}, {}, atol = rtol * {} nominals, {}; load average {}",
         fmu_path.display(),
         args.cvode.as_deref().unwrap_or(sundials::LIBRARY),
         match args.nominals {
             Nominals::ModelDescription => "modelDescription",
             Nominals::Integrator => "the FMU integrator's",
+        },
+        if args.restart {
+            "CVodeReInit at each input jump"
+        } else {
+            "no CVodeReInit"
         },
         load_average()
     );
@@ -157,7 +181,10 @@ fn main() -> ExitCode {
         api: &api,
         runs,
         rtols: &rtols,
-        nominals: args.nominals,
+        opts: Options {
+            nominals: args.nominals,
+            restart: args.restart,
+        },
     };
     let mut done = Vec::new();
     let mut failed = Vec::new();
@@ -165,7 +192,7 @@ fn main() -> ExitCode {
         match compare::compare(&setup, sc) {
             Ok(c) => {
                 if args.tables || args.quick || done.is_empty() {
-                    report::table(&c, runs);
+                    report::table(&c, runs, args.clock);
                 }
                 failed.extend(checks::failures(&c));
                 done.push(c);
@@ -173,7 +200,7 @@ fn main() -> ExitCode {
             Err(e) => failed.push(e),
         }
     }
-    report::summary(&done);
+    report::summary(&done, args.clock);
     println!("load average at the end {}", load_average());
     if failed.is_empty() {
         println!("checks passed (errors finite, tight rtol better than loose, references agree)");

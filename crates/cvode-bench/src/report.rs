@@ -1,11 +1,19 @@
 //! The printed tables: per scenario the CS run and the CVODE sweep, and one summary row
 //! per scenario with the ratio at matched accuracy.
 
+use crate::clock::Clock;
 use crate::compare::{Comparison, CvRow, CHECK_RTOL, REF_RTOL};
 use crate::cvode_run::Jacobian;
 
-/// The table of one scenario.
-pub fn table(c: &Comparison, runs: usize) {
+fn clock_name(clock: Clock) -> &'static str {
+    match clock {
+        Clock::Wall => "wall",
+        Clock::Cpu => "thread CPU",
+    }
+}
+
+/// The table of one scenario (both clocks; `clock` ranks the matched run).
+pub fn table(c: &Comparison, runs: usize, clock: Clock) {
     let sc = &c.scenario;
     println!(
         "\n{}: 0 to {} s, {} communication steps of 1 ms, inputs held; best of {runs}",
@@ -19,24 +27,26 @@ pub fn table(c: &Comparison, runs: usize) {
         c.ref_agreement.p, c.ref_agreement.p1, c.ref_agreement.p2
     );
     println!(
-        "  {:<20} {:>7} {:>9} {:>7} {:>7} {:>6} {:>5} {:>5} {:>10} {:>10} {:>10}",
+        "  {:<20} {:>7} {:>8} {:>8} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9} {:>9} {:>9}",
         "method",
         "rtol",
-        "time ms",
+        "wall ms",
+        "CPU ms",
         "steps",
         "RHS",
         "Jac",
         "etf",
         "rest",
         "|dP| bar",
-        "|dP1| bar",
-        "|dP2| bar"
+        "|dP1|",
+        "|dP2|"
     );
     println!(
-        "  {:<20} {:>7} {:>9.3} {:>7} {:>7} {:>6} {:>5} {:>5} {:>10.2e} {:>10.2e} {:>10.2e}",
+        "  {:<20} {:>7} {:>8.3} {:>8.3} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9.2e} {:>9.2e} {:>9.2e}",
         "CS (FMU default)",
         "default",
-        c.cs_time * 1e3,
+        c.cs_time.wall * 1e3,
+        c.cs_time.cpu * 1e3,
         "-",
         "-",
         "-",
@@ -46,7 +56,7 @@ pub fn table(c: &Comparison, runs: usize) {
         c.cs_err.p1,
         c.cs_err.p2
     );
-    let best = c.matched(None).map(|r| (r.jac, r.rtol));
+    let best = c.matched(None, clock).map(|r| (r.jac, r.rtol));
     for r in &c.rows {
         let mark = if best == Some((r.jac, r.rtol)) {
             " <= matched"
@@ -54,10 +64,11 @@ pub fn table(c: &Comparison, runs: usize) {
             ""
         };
         println!(
-            "  {:<20} {:>7.0e} {:>9.3} {:>7} {:>7} {:>6} {:>5} {:>5} {:>10.2e} {:>10.2e} {:>10.2e}{mark}",
+            "  {:<20} {:>7.0e} {:>8.3} {:>8.3} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9.2e} {:>9.2e} {:>9.2e}{mark}",
             r.jac.label(),
             r.rtol,
-            r.time * 1e3,
+            r.time.wall * 1e3,
+            r.time.cpu * 1e3,
             r.stats.steps,
             r.stats.rhs,
             r.stats.jacobians,
@@ -68,37 +79,42 @@ pub fn table(c: &Comparison, runs: usize) {
             r.err.p2
         );
     }
+    println!("  (etf: error test failures; rest: CVodeReInit at input jumps; RHS includes the DQ Jacobian's)");
 }
 
-fn matched_cell(c: &Comparison, jac: Option<Jacobian>) -> String {
-    match c.matched(jac) {
+fn matched_cell(c: &Comparison, jac: Option<Jacobian>, clock: Clock) -> String {
+    match c.matched(jac, clock) {
         Some(CvRow { rtol, time, .. }) => {
+            let t = time.of(clock);
             format!(
-                "{rtol:>6.0e} {:>8.2} {:>6.1}x",
-                time * 1e3,
-                time / c.cs_time
+                "{rtol:>6.0e} {:>7.2} {:>6.1}x",
+                t * 1e3,
+                t / c.cs_time.of(clock)
             )
         }
-        None => format!("{:>23}", "none as accurate"),
+        None => format!("{:>22}", "none as accurate"),
     }
 }
 
 /// One row per scenario: CS time and error, the fastest CVODE run (each Jacobian) at
 /// least as accurate in P, its rtol, time and the ratio CVODE time / CS time.
-pub fn summary(cs: &[Comparison]) {
-    println!("\nAt matched accuracy (the fastest CVODE run whose max |dP| <= the CS run's):");
+pub fn summary(cs: &[Comparison], clock: Clock) {
     println!(
-        "  {:<14} {:>8} {:>10} | {:>23} | {:>23}",
+        "\nAt matched accuracy: the fastest CVODE run (best-of-N {} time) whose max |dP| <= the CS run's",
+        clock_name(clock)
+    );
+    println!(
+        "  {:<12} {:>7} {:>9} | {:>22} | {:>22}",
         "scenario", "CS ms", "CS |dP|", "DQ Jacobian: rtol ms x", "FMU Jacobian: rtol ms x"
     );
     for c in cs {
         println!(
-            "  {:<14} {:>8.3} {:>10.2e} | {} | {}",
+            "  {:<12} {:>7.3} {:>9.2e} | {} | {}",
             c.scenario.name,
-            c.cs_time * 1e3,
+            c.cs_time.of(clock) * 1e3,
             c.cs_err.p,
-            matched_cell(c, Some(Jacobian::DifferenceQuotient)),
-            matched_cell(c, Some(Jacobian::Directional))
+            matched_cell(c, Some(Jacobian::DifferenceQuotient), clock),
+            matched_cell(c, Some(Jacobian::Directional), clock)
         );
     }
 }
