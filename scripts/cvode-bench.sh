@@ -32,4 +32,10 @@ else
     "$CARGO" build --release -p pilot_valve
     lib="$CROSS_TARGET_DIR/release/libpilot_valve.so"
 fi
-"$CARGO" run --release -q -p cvode_bench -- --fmu "$lib" "${mode[@]}" "$@"
+# The bench's binary is the target of its CLI test, so `cargo test --workspace --release`
+# (run-tests.sh's second stage) has built it; after that stage this command only finds
+# everything fresh. `cargo run -p cvode_bench` would resolve the dependencies' features
+# for this package alone (fmi_md without `xml`, simba without `default`: cargo's
+# --unit-graph) and recompile nalgebra and valve.
+"$CARGO" test --release --workspace --no-run -q
+"$CROSS_TARGET_DIR/release/cvode_bench" --fmu "$lib" "${mode[@]}" "$@"

@@ -22,16 +22,22 @@ pub struct Errors {
     pub p: f64,
     pub p1: f64,
     pub p2: f64,
+    /// The communication point of the largest |dP| [s].
+    pub t_p: f64,
 }
 
 impl Errors {
     #[must_use]
     pub fn between(a: &[[f64; 3]], b: &[[f64; 3]]) -> Errors {
         let mut m = [0.0_f64; 3];
+        let mut t_p = 0.0;
         if a.len() != b.len() {
             return Errors::nan();
         }
-        for (x, y) in a.iter().zip(b) {
+        for (k, (x, y)) in a.iter().zip(b).enumerate() {
+            if (x[0] - y[0]).abs() / BAR > m[0] {
+                t_p = k as f64 * crate::scenario::DT;
+            }
             for i in 0..3 {
                 // NaN-propagating max: a NaN anywhere makes the error NaN.
                 let d = (x[i] - y[i]).abs() / BAR;
@@ -46,6 +52,7 @@ impl Errors {
             p: m[0],
             p1: m[1],
             p2: m[2],
+            t_p,
         }
     }
 
@@ -54,6 +61,7 @@ impl Errors {
             p: f64::NAN,
             p1: f64::NAN,
             p2: f64::NAN,
+            t_p: f64::NAN,
         }
     }
 
@@ -81,6 +89,8 @@ pub struct Comparison {
     pub ref_agreement: Errors,
     pub cs_time: Elapsed,
     pub cs_err: Errors,
+    /// The CS run's integrator counters (None: the valve crate could not run it).
+    pub cs_counters: Option<crate::cs::Counters>,
     pub rows: Vec<CvRow>,
 }
 
@@ -136,6 +146,7 @@ pub fn compare(s: &Setup, sc: &Scenario) -> Result<Comparison, String> {
     })
     .map_err(|e| format!("{}: CS: {e}", sc.name))?;
     let cs_err = Errors::between(&traj, &reference);
+    let cs_counters = crate::cs::crate_counters(sc, &traj);
     let mut rows = Vec::new();
     for jac in [Jacobian::DifferenceQuotient, Jacobian::Directional] {
         for &rtol in s.rtols {
@@ -156,6 +167,7 @@ pub fn compare(s: &Setup, sc: &Scenario) -> Result<Comparison, String> {
         ref_agreement,
         cs_time,
         cs_err,
+        cs_counters,
         rows,
     })
 }
@@ -169,7 +181,7 @@ mod tests {
         let a = [[0.0, 0.0, 0.0], [2.0 * BAR, 1.0, -3.0 * BAR]];
         let b = [[0.5 * BAR, 0.0, 0.0], [2.0 * BAR, 1.0, 0.0]];
         let e = Errors::between(&a, &b);
-        assert_eq!((e.p, e.p1, e.p2), (0.5, 0.0, 3.0));
+        assert_eq!((e.p, e.p1, e.p2, e.t_p), (0.5, 0.0, 3.0, 0.0));
         let c = [[f64::NAN, 0.0, 0.0], [2.0 * BAR, 1.0, -3.0 * BAR]];
         assert!(Errors::between(&c, &b).p.is_nan());
         assert!(!Errors::between(&a, &b[..1]).finite(), "lengths differ");

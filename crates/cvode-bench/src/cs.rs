@@ -2,9 +2,13 @@
 //! fmi2SetReal of the inputs (held over the step), fmi2DoStep, fmi2GetReal of the pressures.
 
 use crate::clock::{Elapsed, Timer};
+use crate::compare::Errors;
 use crate::fmu::{Fmi2, Instance};
 use crate::scenario::{Scenario, DT};
 use fmi2_layer::types::*;
+use valve::fmu::md;
+use valve::model::{idx, Params};
+use valve::scenario::{simulate, InputMode, RunSpec};
 
 /// One run at `tolerance` (None: the FMU's default): the times from
 /// fmi2ExitInitializationMode to the last point [s], and `[P, P1, P2]` at every point
@@ -33,4 +37,46 @@ pub fn run(
         out.push(inst.pressures()?);
     }
     Ok(t0.elapsed())
+}
+
+/// The counters of the FMU's integrator, which the FMU does not report.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Counters {
+    pub steps: u64,
+    pub rejected: u64,
+    pub rhs: u64,
+    pub jacobians: u64,
+    /// The run's `[P, P1, P2]` against the FMU's.
+    pub diff_from_fmu: Errors,
+}
+
+/// [`Counters`] of a run at the default tolerance: the same run by the valve crate in this
+/// process (`valve::scenario::simulate` with the inputs held), compared with the FMU's
+/// `fmu_run`. Not bit for bit even from the same source: the FMU ends a step at `t + h`,
+/// `simulate` at `(k + 1) dt`.
+pub fn crate_counters(sc: &Scenario, fmu_run: &[[f64; 3]]) -> Option<Counters> {
+    let mut p = Params::default();
+    if let Some(yo) = sc.yo {
+        p = p.with_yo(yo).ok()?;
+    }
+    let spec = RunSpec {
+        dt: DT,
+        t_end: sc.t_end,
+        mode: InputMode::Hold,
+        rtol: md::DEFAULT_TOLERANCE,
+    };
+    let traj = simulate(&p, sc.schedule, &spec).ok()?;
+    let run: Vec<[f64; 3]> = traj
+        .samples
+        .iter()
+        .map(|s| [s.x[idx::P], s.x[idx::P1], s.x[idx::P2]])
+        .collect();
+    let st = traj.stats;
+    Some(Counters {
+        steps: st.steps,
+        rejected: st.rejected,
+        rhs: st.rhs_evals,
+        jacobians: st.jac_evals,
+        diff_from_fmu: Errors::between(&run, fmu_run),
+    })
 }

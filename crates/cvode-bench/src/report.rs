@@ -3,6 +3,7 @@
 
 use crate::clock::Clock;
 use crate::compare::{Comparison, CvRow, CHECK_RTOL, REF_RTOL};
+use crate::cs::Counters;
 use crate::cvode_run::Jacobian;
 
 fn clock_name(clock: Clock) -> &'static str {
@@ -10,6 +11,13 @@ fn clock_name(clock: Clock) -> &'static str {
         Clock::Wall => "wall",
         Clock::Cpu => "thread CPU",
     }
+}
+
+/// A counter of the CS run, "-" if unknown.
+fn count(c: &Comparison, f: impl Fn(&Counters) -> u64) -> String {
+    c.cs_counters
+        .as_ref()
+        .map_or("-".into(), |k| f(k).to_string())
 }
 
 /// The table of one scenario (both clocks; `clock` ranks the matched run).
@@ -27,7 +35,7 @@ pub fn table(c: &Comparison, runs: usize, clock: Clock) {
         c.ref_agreement.p, c.ref_agreement.p1, c.ref_agreement.p2
     );
     println!(
-        "  {:<20} {:>7} {:>8} {:>8} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9} {:>9} {:>9}",
+        "  {:<20} {:>7} {:>8} {:>8} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9} {:>6} {:>9} {:>9}",
         "method",
         "rtol",
         "wall ms",
@@ -38,21 +46,23 @@ pub fn table(c: &Comparison, runs: usize, clock: Clock) {
         "etf",
         "rest",
         "|dP| bar",
+        "at s",
         "|dP1|",
         "|dP2|"
     );
     println!(
-        "  {:<20} {:>7} {:>8.3} {:>8.3} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9.2e} {:>9.2e} {:>9.2e}",
+        "  {:<20} {:>7} {:>8.3} {:>8.3} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9.2e} {:>6.3} {:>9.2e} {:>9.2e}",
         "CS (FMU default)",
         "default",
         c.cs_time.wall * 1e3,
         c.cs_time.cpu * 1e3,
-        "-",
-        "-",
-        "-",
-        "-",
+        count(c, |k| k.steps),
+        count(c, |k| k.rhs),
+        count(c, |k| k.jacobians),
+        count(c, |k| k.rejected),
         "-",
         c.cs_err.p,
+        c.cs_err.t_p,
         c.cs_err.p1,
         c.cs_err.p2
     );
@@ -64,7 +74,7 @@ pub fn table(c: &Comparison, runs: usize, clock: Clock) {
             ""
         };
         println!(
-            "  {:<20} {:>7.0e} {:>8.3} {:>8.3} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9.2e} {:>9.2e} {:>9.2e}{mark}",
+            "  {:<20} {:>7.0e} {:>8.3} {:>8.3} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9.2e} {:>6.3} {:>9.2e} {:>9.2e}{mark}",
             r.jac.label(),
             r.rtol,
             r.time.wall * 1e3,
@@ -75,11 +85,23 @@ pub fn table(c: &Comparison, runs: usize, clock: Clock) {
             r.stats.error_test_fails,
             r.stats.restarts,
             r.err.p,
+            r.err.t_p,
             r.err.p1,
             r.err.p2
         );
     }
-    println!("  (etf: error test failures; rest: CVodeReInit at input jumps; RHS includes the DQ Jacobian's)");
+    println!(
+        "  (etf: error test failures (CS: rejected steps); rest: CVodeReInit at input jumps; RHS \
+         includes the DQ Jacobian's; at s: where |dP| is largest)"
+    );
+    match c.cs_counters {
+        Some(k) => println!(
+            "  (CS counters: the same run by the valve crate in this process; its P differs from \
+             the FMU's by at most {:.1e} bar)",
+            k.diff_from_fmu.p
+        ),
+        None => println!("  (CS counters: the valve crate could not run the scenario)"),
+    }
 }
 
 fn matched_cell(c: &Comparison, jac: Option<Jacobian>, clock: Clock) -> String {
