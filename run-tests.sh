@@ -39,7 +39,7 @@ stage "cross toolchains: mingw-w64, Wine, aarch64 gcc, qemu, rustup targets (scr
     scripts/cross/setup.sh --keep-going
 stage "cargo run --release -p fmu-packaging (linux64, win64, aarch64-linux)" "$CARGO" run --release -p fmu-packaging
 stage "CS against SUNDIALS CVODE on the FMU's Model Exchange, quick mode (scripts/cvode-bench.sh; installs libsundials-dev)" \
-    scripts/cvode-bench.sh
+    env CVODE_BENCH_PREBUILT=1 scripts/cvode-bench.sh
 stage "windows: DLL exports and imports; S1, FMU state, pump through a mingw C master under Wine, bit-identical to linux64" \
     scripts/cross/test-windows.sh fmu
 stage "aarch64: S1 and FMU state through the aarch64 .so under qemu against x86_64" scripts/cross/test-aarch64.sh fmu

@@ -32,10 +32,15 @@ else
     "$CARGO" build --release -p pilot_valve
     lib="$CROSS_TARGET_DIR/release/libpilot_valve.so"
 fi
-# The bench's binary is the target of its CLI test, so `cargo test --workspace --release`
-# (run-tests.sh's second stage) has built it; after that stage this command only finds
-# everything fresh. `cargo run -p cvode_bench` would resolve the dependencies' features
-# for this package alone (fmi_md without `xml`, simba without `default`: cargo's
-# --unit-graph) and recompile nalgebra and valve.
-"$CARGO" test --release --workspace --no-run -q
-"$CROSS_TARGET_DIR/release/cvode_bench" --fmu "$lib" "${mode[@]}" "$@"
+# The bench's binary. run-tests.sh sets CVODE_BENCH_PREBUILT=1: its `cargo test --workspace
+# --release` stage built it (the target of the bench's CLI test) and no later stage touches
+# it, while a cargo command here would redo work: `cargo run -p cvode_bench` resolves the
+# dependencies' features for this package alone (fmi_md without `xml`, simba without
+# `default`; cargo's --unit-graph) and recompiles nalgebra and valve, and `cargo test
+# --workspace --no-run` relinks every test of the root crate after the packaging rebuilt
+# its cdylib.
+bin="$CROSS_TARGET_DIR/release/cvode_bench"
+if [ "${CVODE_BENCH_PREBUILT:-}" != 1 ] || [ ! -x "$bin" ]; then
+    "$CARGO" build --release -q -p cvode_bench
+fi
+"$bin" --fmu "$lib" "${mode[@]}" "$@"

@@ -30,7 +30,21 @@ pub fn failures(c: &Comparison) -> Vec<String> {
         ("CS rtol 1e-9 vs reference", c.ref_agreement),
         ("CS", c.cs_err),
     ];
-    all.extend(c.rows.iter().map(|r| (r.jac.label(), r.err)));
+    all.extend(
+        c.rows
+            .iter()
+            .filter(|r| r.failure.is_none())
+            .map(|r| (r.jac.label(), r.err)),
+    );
+    for r in &c.rows {
+        if let Some(why) = &r.failure {
+            f.push(format!(
+                "{name}: {} rtol {:e}: {why}",
+                r.jac.label(),
+                r.rtol
+            ));
+        }
+    }
     for (what, e) in &all {
         if !e.finite() {
             f.push(format!("{name}: {what}: an error is not finite: {e:?}"));

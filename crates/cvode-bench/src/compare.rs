@@ -9,7 +9,8 @@ use crate::scenario::Scenario;
 use crate::sundials::Cvode;
 use valve::datasheet::BAR;
 
-/// The reference: CVODE at this rtol with the FMU's exact Jacobian. Independent of the
+/// The reference: CVODE at this rtol with the FMU's exact Jacobian, restarted at every input
+/// jump. Independent of the
 /// integrator under test (the FMU's Rodas4), and unlike it not floored at rtol 1e-9.
 pub const REF_RTOL: f64 = 1e-12;
 /// The cross-check of the reference: the FMU's own Co-Simulation at its tightest
@@ -56,7 +57,8 @@ impl Errors {
         }
     }
 
-    fn nan() -> Errors {
+    #[must_use]
+    pub fn nan() -> Errors {
         Errors {
             p: f64::NAN,
             p1: f64::NAN,
@@ -79,6 +81,8 @@ pub struct CvRow {
     pub time: Elapsed,
     pub stats: Stats,
     pub err: Errors,
+    /// Why the run failed (then no time, no error).
+    pub failure: Option<String>,
 }
 
 /// Everything measured on one scenario.
@@ -136,8 +140,22 @@ pub fn compare(s: &Setup, sc: &Scenario) -> Result<Comparison, String> {
     let cvode = |rtol, jac, out: &mut Vec<[f64; 3]>| {
         cvode_run::run(s.cv, s.api, sc, rtol, jac, s.opts, out)
     };
-    cvode(REF_RTOL, Jacobian::Directional, &mut reference)
-        .map_err(|e| format!("{}: reference: {e}", sc.name))?;
+    // The reference restarts at every input jump whatever the runs under test do: without,
+    // CVODE's error test fails at 1e-12 on the first jump.
+    let ref_opts = Options {
+        restart: true,
+        ..s.opts
+    };
+    cvode_run::run(
+        s.cv,
+        s.api,
+        sc,
+        REF_RTOL,
+        Jacobian::Directional,
+        ref_opts,
+        &mut reference,
+    )
+    .map_err(|e| format!("{}: reference: {e}", sc.name))?;
     crate::cs::run(s.api, sc, Some(CHECK_RTOL), &mut traj)
         .map_err(|e| format!("{}: CS at rtol {CHECK_RTOL:e}: {e}", sc.name))?;
     let ref_agreement = Errors::between(&traj, &reference);
@@ -150,16 +168,29 @@ pub fn compare(s: &Setup, sc: &Scenario) -> Result<Comparison, String> {
     let mut rows = Vec::new();
     for jac in [Jacobian::DifferenceQuotient, Jacobian::Directional] {
         for &rtol in s.rtols {
-            let (time, stats) = best(s.runs, || cvode(rtol, jac, &mut traj))
-                .map_err(|e| format!("{}: {} rtol {rtol:e}: {e}", sc.name, jac.label()))?;
-            let err = Errors::between(&traj, &reference);
-            rows.push(CvRow {
-                jac,
-                rtol,
-                time,
-                stats,
-                err,
-            });
+            // A failed run is a row (and a failed check), not the end of the scenario.
+            let row = match best(s.runs, || cvode(rtol, jac, &mut traj)) {
+                Ok((time, stats)) => CvRow {
+                    jac,
+                    rtol,
+                    time,
+                    stats,
+                    err: Errors::between(&traj, &reference),
+                    failure: None,
+                },
+                Err(e) => CvRow {
+                    jac,
+                    rtol,
+                    time: Elapsed {
+                        wall: f64::NAN,
+                        cpu: f64::NAN,
+                    },
+                    stats: Stats::default(),
+                    err: Errors::nan(),
+                    failure: Some(e),
+                },
+            };
+            rows.push(row);
         }
     }
     Ok(Comparison {

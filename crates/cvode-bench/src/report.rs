@@ -68,6 +68,10 @@ pub fn table(c: &Comparison, runs: usize, clock: Clock) {
     );
     let best = c.matched(None, clock).map(|r| (r.jac, r.rtol));
     for r in &c.rows {
+        if let Some(why) = &r.failure {
+            println!("  {:<20} {:>7.0e} failed: {why}", r.jac.label(), r.rtol);
+            continue;
+        }
         let mark = if best == Some((r.jac, r.rtol)) {
             " <= matched"
         } else {
