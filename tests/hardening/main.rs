@@ -7,5 +7,6 @@
 mod faults;
 mod fuzz;
 mod support;
+mod step_limit;
 mod threads;
 mod valgrind_driver;
