@@ -4,13 +4,28 @@
 //! and the cause, and fmi2GetRealStatus(fmi2LastSuccessfulTime) telling
 //! where the integration stopped (finite, in [t, t + h)). Cases that the
 //! integrator does handle are run to the end and must stay finite.
+//!
+//! How fast a failure ends is counted, not timed: the same case run by the
+//! library (`ValveSim`, the code the FMU steps with) must stop at the same
+//! time after at most [`MAX_ATTEMPTS`] step attempts in the failing call
+//! (measured: 0 for av = 1e300, 5 or 6 for B, ms, V, 375 for
+//! Qp = 1e3 m3/s; see `discard_work`); each attempt costs about a
+//! microsecond, so such a step ends within well under a millisecond. The wall
+//! clock only guards against a hang.
 use crate::support::*;
 use fmi2_layer::types::*;
 use std::time::{Duration, Instant};
 use valve::fmu::md;
+use valve::model::{Inputs, Params};
+use valve::simulator::ValveSim;
 
-/// The bound against hangs (not a performance figure).
-const BOUND: Duration = Duration::from_secs(10);
+/// The bound against hangs (not a performance figure): a step at the
+/// integrator's step limit takes about 0.4 s, the cases here well under 1 ms.
+const BOUND: Duration = Duration::from_secs(2);
+
+/// Most step attempts (accepted + rejected) the failing call of a discarding
+/// case may take before it gives up.
+const MAX_ATTEMPTS: u64 = 1000;
 
 #[derive(Debug)]
 struct Outcome {
@@ -128,10 +143,10 @@ fn run(params: &[(u32, f64)], qp: f64, av: f64, h: f64, t_end: f64) -> Outcome {
 
 fn report(name: &str, o: &Outcome) {
     println!(
-        "{name}: {:?} at t = {:e} s; slowest step {:.3} s, total {:.3} s; {}",
+        "{name}: {:?} at t = {:e} s; slowest step {:.1} us, total {:.3} s; {}",
         o.failed,
         o.last_time,
-        o.slowest.as_secs_f64(),
+        o.slowest.as_secs_f64() * 1e6,
         o.total.as_secs_f64(),
         if o.message.len() > 300 {
             &o.message[..300]
@@ -141,10 +156,37 @@ fn report(name: &str, o: &Outcome) {
     );
 }
 
-/// Fails: fmi2Discard within the bound, a message, and where it stopped.
+/// The library run of a case: (step attempts of the failing call, where it
+/// stopped), or None if every step of `h` to `t_end` succeeds.
+fn discard_work(params: &[(u32, f64)], qp: f64, av: f64, h: f64, t_end: f64) -> Option<(u64, f64)> {
+    let named: Vec<(&str, f64)> = params
+        .iter()
+        .map(|&(vr, x)| (md::VARIABLES.iter().find(|v| v.vr == vr).unwrap().name, x))
+        .collect();
+    let p = Params::from_named(&named).unwrap();
+    let u = Inputs { av, Qp: qp, Pt: 0.0 };
+    let mut sim = ValveSim::new(p, u, 0.0, 1e-6).unwrap();
+    let n = (t_end / h).round() as usize;
+    for k in 0..n {
+        let s0 = sim.stats();
+        if sim.advance_to((k + 1) as f64 * h).is_err() {
+            let s1 = sim.stats();
+            return Some((s1.steps + s1.rejected - s0.steps - s0.rejected, sim.t()));
+        }
+    }
+    None
+}
+
+/// Fails: fmi2Discard within the bound, a message, and where it stopped;
+/// the library stops there too, after at most MAX_ATTEMPTS attempts.
 fn assert_discards(name: &str, params: &[(u32, f64)], qp: f64, av: f64, h: f64) {
     let o = run(params, qp, av, h, 0.3);
     report(name, &o);
+    let (attempts, t) = discard_work(params, qp, av, h, 0.3)
+        .unwrap_or_else(|| panic!("{name}: the library run does not fail"));
+    println!("{name}: {attempts} step attempts in the failing call");
+    assert!(attempts <= MAX_ATTEMPTS, "{name}: {attempts} attempts");
+    assert_eq!(t.to_bits(), o.last_time.to_bits(), "{name}: library stopped at {t}");
     assert_eq!(o.failed, Some(DISCARD), "{name}: {o:?}");
     assert!(
         o.message.contains("fmi2DoStep") && o.message.contains("integration failed"),
