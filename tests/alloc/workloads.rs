@@ -111,7 +111,11 @@ fn tuning_and_fmu_states_in_step_mode_allocate_nothing() {
     let vrs = real_vrs();
     let mut out = vec![f64::NAN; vrs.len()];
     let mut saved: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(c, &mut saved) }, OK);
+    // A new handle is a box in the registry's list: the counter sees the
+    // shims' allocations (2: the box and the list's buffer).
+    let (st, boxed) = counted(|| unsafe { fmi2GetFMUstate(c, &mut saved) });
+    assert_eq!(st, OK);
+    assert!(boxed >= 1, "a new FMU state allocated nothing?");
     let ((), allocs) = counted(|| {
         for k in 0..300 {
             unsafe {
