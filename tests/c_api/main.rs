@@ -3,6 +3,7 @@
 //! derivatives against finite differences (`cargo test --test c_api`).
 #![allow(non_snake_case)]
 
+mod deserialize;
 mod directional;
 mod exports;
 mod model_exchange;
