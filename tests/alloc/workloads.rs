@@ -62,12 +62,18 @@ unsafe fn master_step(c: fmi2Component, k: usize, ramps: bool, vrs: &[u32], out:
             assert_eq!(st, OK);
         }
         assert_eq!(fmi2DoStep(c, t0, H, fmi2True), OK);
-        assert_eq!(fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()), OK);
+        assert_eq!(
+            fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()),
+            OK
+        );
         let (mut t, mut s) = (f64::NAN, fmi2Status::fmi2Error);
         let kind = fmi2StatusKind::fmi2LastSuccessfulTime;
         assert_eq!(fmi2GetRealStatus(c, kind, &mut t), OK);
         assert!((t - t1).abs() < 1e-12, "{t} {t1}");
-        assert_eq!(fmi2GetStatus(c, fmi2StatusKind::fmi2DoStepStatus, &mut s), OK);
+        assert_eq!(
+            fmi2GetStatus(c, fmi2StatusKind::fmi2DoStepStatus, &mut s),
+            OK
+        );
     }
 }
 
@@ -177,7 +183,10 @@ fn model_exchange_loop_allocates_nothing() {
             assert_eq!(fmi2SetReal(c, INPUTS.as_ptr(), 3, val.as_ptr()), OK);
             assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), NX), OK);
             assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), NX), OK);
-            assert_eq!(fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()), OK);
+            assert_eq!(
+                fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()),
+                OK
+            );
             let seed = [1.0];
             let st = fmi2GetDirectionalDerivative(
                 c,

@@ -161,23 +161,33 @@ impl Rig {
     fn try_bytes(&mut self, bytes: &[u8]) -> (fmi2Status, String) {
         let c = self.cs.c;
         let mut slot = self.other;
-        let st = unsafe { fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut slot) };
+        let st =
+            unsafe { fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut slot) };
         let log = self.cs.host.take();
-        let msg = log.iter().map(|r| r.message.clone()).collect::<Vec<_>>().join(" | ");
+        let msg = log
+            .iter()
+            .map(|r| r.message.clone())
+            .collect::<Vec<_>>()
+            .join(" | ");
         assert_eq!(slot, self.other, "the handle changed");
         if st == OK {
             return (st, msg);
         }
         assert_eq!(st, ERROR, "{msg}");
         assert!(
-            log.iter().any(|r| r.status == ERROR as i32
-                && r.message.starts_with("fmi2DeSerializeFMUstate: ")),
+            log.iter()
+                .any(|r| r.status == ERROR as i32
+                    && r.message.starts_with("fmi2DeSerializeFMUstate: ")),
             "no error logged: {log:?}"
         );
         assert_eq!(all_reals(c), self.now_reals, "the instance changed: {msg}");
         // The state it was to overwrite holds what it held.
         assert_eq!(unsafe { fmi2SetFMUstate(c, self.other) }, OK);
-        assert_eq!(all_reals(c), self.other_reals, "the live state changed: {msg}");
+        assert_eq!(
+            all_reals(c),
+            self.other_reals,
+            "the live state changed: {msg}"
+        );
         self.back_to_now();
         (st, msg)
     }
@@ -186,7 +196,9 @@ impl Rig {
         let c = self.cs.c;
         let mut now: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(
-            unsafe { fmi2DeSerializeFMUstate(c, self.good.as_ptr().cast(), self.good.len(), &mut now) },
+            unsafe {
+                fmi2DeSerializeFMUstate(c, self.good.as_ptr().cast(), self.good.len(), &mut now)
+            },
             OK
         );
         assert_eq!(unsafe { fmi2SetFMUstate(c, now) }, OK);
@@ -278,12 +290,20 @@ fn wrong_identity_and_lengths_with_a_valid_checksum_are_rejected() {
         let mut b = body.clone();
         let n = u64::from_le_bytes(b[len_at..len_at + 8].try_into().unwrap());
         b[len_at..len_at + 8].copy_from_slice(&n.wrapping_add(d).to_le_bytes());
-        r.must_reject(&sealed(b), &format!("payload length {n} + {d}"), "payload length");
+        r.must_reject(
+            &sealed(b),
+            &format!("payload length {n} + {d}"),
+            "payload length",
+        );
     }
     for at in [12, guid.start - 2] {
         let mut b = body.clone();
         b[at] = b[at].wrapping_add(1);
-        r.must_reject(&sealed(b), &format!("length field at {at}"), "fmi2DeSerializeFMUstate");
+        r.must_reject(
+            &sealed(b),
+            &format!("length field at {at}"),
+            "fmi2DeSerializeFMUstate",
+        );
     }
     // Every truncation of the payload, with its length field made to match;
     // and one byte too many.
@@ -292,7 +312,11 @@ fn wrong_identity_and_lengths_with_a_valid_checksum_are_rejected() {
         let mut b = body[..p.end - cut].to_vec();
         let n = (p.len() - cut) as u64;
         b[len_at..len_at + 8].copy_from_slice(&n.to_le_bytes());
-        r.must_reject(&sealed(b), &format!("payload cut by {cut}"), "payload does not decode");
+        r.must_reject(
+            &sealed(b),
+            &format!("payload cut by {cut}"),
+            "payload does not decode",
+        );
     }
     let mut b = body.clone();
     b.push(0);
@@ -308,7 +332,16 @@ fn wrong_identity_and_lengths_with_a_valid_checksum_are_rejected() {
 fn random_resealed_corruptions_are_rejected_or_valid() {
     let mut r = rig();
     let c = r.cs.c;
-    let specials = [f64::NAN, f64::INFINITY, -1.0, 1e300, -1e300, 0.0, 5e-324, 1e9];
+    let specials = [
+        f64::NAN,
+        f64::INFINITY,
+        -1.0,
+        1e300,
+        -1e300,
+        0.0,
+        5e-324,
+        1e9,
+    ];
     let mut rng = 0x5eed_1234_u64;
     let mut next = move || {
         rng ^= rng << 13;
@@ -362,5 +395,8 @@ fn random_resealed_corruptions_are_rejected_or_valid() {
         r.back_to_now();
     }
     println!("3000 resealed corruptions: {rejected} rejected ({by_validation} by the valve's validation), {accepted} accepted");
-    assert!(rejected > 2000 && by_validation > 100, "{rejected} {by_validation}");
+    assert!(
+        rejected > 2000 && by_validation > 100,
+        "{rejected} {by_validation}"
+    );
 }

@@ -7,4 +7,5 @@ mod deserialize;
 mod directional;
 mod exports;
 mod model_exchange;
+mod rejected_set;
 mod support;

@@ -164,7 +164,11 @@ fn discard_work(params: &[(u32, f64)], qp: f64, av: f64, h: f64, t_end: f64) -> 
         .map(|&(vr, x)| (md::VARIABLES.iter().find(|v| v.vr == vr).unwrap().name, x))
         .collect();
     let p = Params::from_named(&named).unwrap();
-    let u = Inputs { av, Qp: qp, Pt: 0.0 };
+    let u = Inputs {
+        av,
+        Qp: qp,
+        Pt: 0.0,
+    };
     let mut sim = ValveSim::new(p, u, 0.0, 1e-6).unwrap();
     let n = (t_end / h).round() as usize;
     for k in 0..n {
@@ -186,7 +190,11 @@ fn assert_discards(name: &str, params: &[(u32, f64)], qp: f64, av: f64, h: f64) 
         .unwrap_or_else(|| panic!("{name}: the library run does not fail"));
     println!("{name}: {attempts} step attempts in the failing call");
     assert!(attempts <= MAX_ATTEMPTS, "{name}: {attempts} attempts");
-    assert_eq!(t.to_bits(), o.last_time.to_bits(), "{name}: library stopped at {t}");
+    assert_eq!(
+        t.to_bits(),
+        o.last_time.to_bits(),
+        "{name}: library stopped at {t}"
+    );
     assert_eq!(o.failed, Some(DISCARD), "{name}: {o:?}");
     assert!(
         o.message.contains("fmi2DoStep") && o.message.contains("integration failed"),

@@ -6,7 +6,7 @@
 
 mod faults;
 mod fuzz;
-mod support;
 mod step_limit;
+mod support;
 mod threads;
 mod valgrind_driver;

@@ -20,10 +20,15 @@ const LIMIT: u64 = 500_000;
 /// "stopped at t = <number> s" in `msg`.
 fn stopped_at(msg: &str) -> f64 {
     let key = "more than 500000 steps in one call, stopped at t = ";
-    let at = msg.find(key).unwrap_or_else(|| panic!("no limit in {msg:?}")) + key.len();
+    let at = msg
+        .find(key)
+        .unwrap_or_else(|| panic!("no limit in {msg:?}"))
+        + key.len();
     let rest = &msg[at..];
     let end = rest.find(' ').unwrap_or(rest.len());
-    rest[..end].parse().unwrap_or_else(|e| panic!("{e}: {rest:?}"))
+    rest[..end]
+        .parse()
+        .unwrap_or_else(|e| panic!("{e}: {rest:?}"))
 }
 
 #[test]
@@ -84,7 +89,8 @@ fn the_step_limit_ends_a_step_with_discard_at_the_last_accepted_step() {
     let mut sim = ValveSim::new(p, inputs, 0.0, 1e-6).unwrap();
     let err = sim.advance_to(H).unwrap_err();
     assert!(
-        err.to_string().starts_with("more than 500000 steps in one call"),
+        err.to_string()
+            .starts_with("more than 500000 steps in one call"),
         "{err}"
     );
     let st = sim.stats();
