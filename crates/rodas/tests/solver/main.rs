@@ -6,3 +6,4 @@ mod alloc;
 mod api;
 mod perf;
 mod problems;
+mod tanh_ulp;
