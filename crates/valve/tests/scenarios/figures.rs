@@ -34,6 +34,12 @@ fn s1_figures_of_the_defaults_match_the_documented_ones() {
     println!("{f:#?}");
     // docs/model.md 9, the default valve (figures to 4 digits, which Radau5 at rtol 1e-9
     // reproduces: tests/datasheet/oracle.rs; here 0.1 % on pressures, 1 % on lifts, 0.2 ms).
+    // REGRESSION PINS: these figures are the project's own model integrated (Radau5 of the
+    // same `model::derivatives`), so they catch a change of the results, not a wrong
+    // equation. Independent checks: the DCV-open pressure by its closed form
+    // (`dcv_open_pressure_is_the_closed_form_orifice_balance` below), the first set's
+    // figures from an independent solution (next test), the term-level tests of
+    // tests/model and the Python oracle of docs/model.md's equations.
     near("P open [Pa]", f.p_open, 7.071e5, 0.001);
     near("P end [Pa]", f.p_end, 7.071e5, 0.001);
     near("P steady [Pa]", f.P, 109.26e5, 0.001);
@@ -53,6 +59,41 @@ fn s1_figures_of_the_defaults_match_the_documented_ones() {
         "cracking pressure {} between open and steady",
         f.p_crack
     );
+}
+
+/// Independent of the integrator and of `model::`: with the DCV open at 2e-5 m2 the
+/// pilot is shut (7 bar against its 100 bar setting) and so is the main stage (its
+/// spring needs P - P1 = 4.7 bar, and P1 = P with no flow through orifice 1), so the
+/// steady inlet pressure balances the pump flow against the DCV's regularised
+/// turbulent law and the leakage (docs/model.md 3, (3) and (5)):
+/// `Qp = Cdv av sqrt(2/rho) P / (P^2 + dptr^2)^(1/4) + kl P`, solved by bisection.
+/// S1's P before the closure and after the reopening must be that pressure.
+#[test]
+fn dcv_open_pressure_is_the_closed_form_orifice_balance() {
+    let f = scenario::s1_figures(&s1(1e-4));
+    let v = *Params::default().values();
+    let (av, qp) = (2e-5, 5e-4);
+    let q = |p: f64| {
+        v.Cdv * av * (2.0 / v.rho).sqrt() * p / (p * p + v.dptr * v.dptr).powf(0.25) + v.kl * p
+    };
+    let (mut lo, mut hi) = (0.0, 1e8);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if q(mid) < qp {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    println!(
+        "closed form {} bar, S1 open {} bar, end {} bar",
+        lo / 1e5,
+        f.p_open / 1e5,
+        f.p_end / 1e5
+    );
+    // Measured: equal to 5e-16 relative.
+    near("P open [Pa] against the closed form", f.p_open, lo, 1e-9);
+    near("P end [Pa] against the closed form", f.p_end, lo, 1e-9);
 }
 
 #[test]
