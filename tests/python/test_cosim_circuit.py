@@ -84,6 +84,7 @@ def compare(ref, co, skip_first=False, h=H):
 
 
 # docs/defaults.md's data sheet, 100 bar setting, rising branch: P at 1 and 120 L/min [bar]
+# (regression pins: the project's own data sheet of the model, not independent values)
 P_1LPM, P_120LPM = 108.2, 113.5
 
 

@@ -37,7 +37,7 @@ def test_default_experiment_settles_at_the_relief_pressure(fmi_type):
     assert r["time"][-1] == pytest.approx(0.5)
     p = r["P"][-1] / util.BAR
     print(f"\n{fmi_type}: P(0.5 s) = {p:.3f} bar")
-    assert abs(p - 109.26) < 0.005 * 109.26, p
+    assert abs(p - 109.26) < 0.005 * 109.26, p  # regression pin (docs/CLAIMS.md)
 
 
 @pytest.fixture(scope="module")

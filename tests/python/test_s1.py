@@ -12,6 +12,10 @@ solvers' agreement (1.5e-4 bar) and account for the output grid:
   settled P 109.26, P1 103.66, P2 103.42 bar: +- 0.5 %
   x 0.1235 +- 0.001 mm, y 0.0253 +- 0.001 mm
   reseated at 1.5 s: P back to the analytic 7.071 bar (0.01 bar), x <= 0, y <= 0.
+Regression pins: every figure but P open is the project's own model integrated (Radau5 of the
+same equations), so it catches a change of the results, not a wrong equation; the independent
+checks are the closed-form P open, the first parameter set's figures
+(crates/valve/tests/scenarios/figures.rs) and the oracle of docs/model.md's equations (docs/CLAIMS.md).
 """
 
 import numpy as np

@@ -204,7 +204,8 @@ fn flow_balance_in_steady_state() {
         f.Qrv,
         f.Q
     );
-    // open DCV at 0.1 s and 1.5 s: the DCV takes the flow at ~7 bar
+    // open DCV at 0.1 s and 1.5 s: the DCV takes the flow at ~7 bar (a rough figure of the
+    // DCV orifice balance, docs/model.md 3; the closed form is in the valve's scenario tests)
     let s = &mono().samples;
     for t in [0.1, T_END] {
         let x = &s[(t / 1e-4f64).round() as usize];

@@ -69,6 +69,8 @@ fn default_experiment_relieves_at_the_relief_pressure() {
         v.get_real(VR_x).unwrap() * 1e3,
         v.get_real(VR_y).unwrap() * 1e3
     );
+    // Regression pin: 109.26 bar is the model's own S1 figure (docs/model.md 9: Radau5 of the same
+    // equations), it catches a change, not a wrong equation (docs/CLAIMS.md, regression pins).
     // docs/model.md 9: the default valve relieves 30 L/min at 109.26 bar.
     assert!(
         (P - 109.26 * BAR).abs() < 0.005 * 109.26 * BAR,
@@ -112,6 +114,9 @@ fn s1_through_the_fmu_equals_the_scenario_runner() {
         at(0.9) / BAR,
         at(1.5) / BAR
     );
+    // Regression pin: 109.26 bar is the model's own S1 figure (docs/model.md 9: Radau5 of the same
+    // equations), it catches a change, not a wrong equation (docs/CLAIMS.md, regression pins).
+    // 7.07 bar: held by its closed form in tests/scenarios/figures.rs.
     assert!((at(0.09) - 7.07 * BAR).abs() < 0.01 * 7.07 * BAR);
     assert!((at(0.9) - 109.26 * BAR).abs() < 0.005 * 109.26 * BAR);
     assert!((at(1.5) - 7.07 * BAR).abs() < 0.01 * 7.07 * BAR);
