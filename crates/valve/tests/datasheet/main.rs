@@ -12,6 +12,7 @@ mod csv_files;
 mod dynamics;
 mod engine;
 mod oracle;
+mod readme_figures;
 mod ringing;
 mod stability;
 mod statics;
