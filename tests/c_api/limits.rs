@@ -1,0 +1,33 @@
+//! README, "Limits of the model": the seated parts penetrate their seats by
+//! their spring preload over the stop stiffness `kc` (x = -2.38 um; y = -1.26 um
+//! at the 100 bar setting, -3.96 um at 315 bar), measured through the FMU: the
+//! steady state (steady_init) of the valve at rest (no pump flow, the DCV
+//! open, tank at 0) against the closed form of the seat's force balance,
+//! spring `k (pre + q)` against the stop `-kc q`: `q = -k pre / (kc + k)`.
+
+use crate::support::*;
+
+#[test]
+fn seated_penetration_at_rest_is_the_preload_over_kc() {
+    let host = Host::new();
+    // 100 bar (the default yo) and 315 bar (yo = 315e5 aP0 / ky = 8.6052 mm).
+    for (yo, y_readme) in [(2.7318e-3, -1.26e-6), (8.6052e-3, -3.96e-6)] {
+        let rest = [(md::VR_Qp, 0.0), (md::VR_av, 2e-5), (md::VR_yo, yo)];
+        let c = me_running(&host, &rest, true);
+        let (kx, xoo, ky, kc) = (
+            get(c, md::VR_kx),
+            get(c, md::VR_xoo),
+            get(c, md::VR_ky),
+            get(c, md::VR_kc),
+        );
+        let (x, y, p) = (get(c, md::VR_x), get(c, md::VR_y), get(c, md::VR_P));
+        println!("yo = {yo}: P = {p} Pa, x = {x:e} m, y = {y:e} m");
+        assert!(p.abs() < 1e-6, "P = {p} at rest");
+        assert!((x / (-kx * xoo / (kc + kx)) - 1.0).abs() < 1e-9, "x = {x}");
+        assert!((y / (-ky * yo / (kc + ky)) - 1.0).abs() < 1e-9, "y = {y}");
+        // The README's figures, to the digits printed.
+        assert_eq!(format!("{:.2}", x * 1e6), "-2.38");
+        assert_eq!(format!("{:.2}", y * 1e6), format!("{:.2}", y_readme * 1e6));
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
