@@ -8,8 +8,10 @@
 #[path = "../support/mod.rs"]
 mod support;
 
+mod claims;
 mod derivatives;
 mod description;
+mod deserialize;
 mod exports;
 mod fmu_state;
 mod intermediate;

@@ -1,0 +1,149 @@
+//! The FMI 2.0 edition's guarantees on the FMI 3.0 binary, where the README
+//! says they hold for both:
+//! - the integrator's step limit (500,000 attempts per call) reached for real
+//!   (a chattering pilot, cy = 10 N s/m, DCV shut, one 30 s step): fmi3Discard
+//!   with a message naming the limit, and the FMI 3.0 rule that a discarded
+//!   step leaves the FMU where the step started (lastSuccessfulTime = t, every
+//!   variable bit for bit as before the call), after which a normal step runs;
+//! - a rejected fmi3SetFloat64 leaves the value that was set (and every other
+//!   Float64) exactly as it was, for inputs, the tunable `yo` and a fixed
+//!   parameter, in Initialization Mode and in Step Mode.
+
+use crate::support::*;
+
+/// Every Float64 variable's value reference (the FMI 2.0 Reals; `time` aside).
+fn reals() -> Vec<u32> {
+    md::VARIABLES
+        .iter()
+        .filter(|v| v.ty == fmi_md::vars::VarType::Real)
+        .map(|v| v.vr)
+        .collect()
+}
+
+fn bits(c: fmi3Instance) -> Vec<u64> {
+    get_all(c, &reals()).iter().map(|x| x.to_bits()).collect()
+}
+
+#[test]
+fn the_step_limit_discards_and_rolls_back_to_the_step_start() {
+    let host = Host::new();
+    let c = instantiate_cs(&host, "limit", None);
+    assert!(!c.is_null(), "{:?}", host.take());
+    enter_init(c, 1e-6, None);
+    assert_eq!(set(c, md::VR_cy, 10.0), OK);
+    assert_eq!(set_all(c, &INPUTS, &[0.0, 5e-4, 0.0]), OK);
+    exit_init(c);
+    assert_eq!(step(c, 0.0, 1e-3).0, OK);
+    let before = bits(c);
+    host.take();
+    let (s, early, last) = step(c, 1e-3, 30.0);
+    let log = host.take();
+    let msg = log
+        .iter()
+        .map(|r| r.message.clone())
+        .collect::<Vec<_>>()
+        .join(" | ");
+    println!("{msg}");
+    assert_eq!((s, early), (DISCARD, false), "{msg}");
+    assert!(msg.contains("more than 500000 steps in one call"), "{msg}");
+    assert_eq!(last, 1e-3, "lastSuccessfulTime");
+    assert_eq!(bits(c), before, "the discarded step changed the FMU");
+    assert_eq!(step(c, 1e-3, 1e-3).0, OK, "{:?}", host.take());
+    unsafe { (api().fmi3FreeInstance)(c) };
+}
+
+/// `vr = ok` accepted and read back, then each `bad` refused with a message,
+/// everything read back bit for bit.
+fn holds(host: &Host, c: fmi3Instance, mode: &str, vr: u32, ok: f64, bad: &[f64]) {
+    let name = md::variable(vr).unwrap().name;
+    assert_eq!(
+        set(c, vr, ok),
+        OK,
+        "{mode}: {name} = {ok}: {:?}",
+        host.take()
+    );
+    assert_eq!(get(c, vr).to_bits(), ok.to_bits(), "{mode}: {name}");
+    host.take();
+    let before = bits(c);
+    for &x in bad {
+        assert_eq!(set(c, vr, x), ERROR, "{mode}: {name} = {x} accepted");
+        assert!(
+            host.logged(ERROR, "fmi3SetFloat64"),
+            "{mode}: {name} = {x}: no message"
+        );
+        assert_eq!(
+            get(c, vr).to_bits(),
+            ok.to_bits(),
+            "{mode}: {name} = {x} stored"
+        );
+        assert_eq!(bits(c), before, "{mode}: {name} = {x} changed a value");
+    }
+}
+
+fn check_mode(host: &Host, c: fmi3Instance, mode: &str, fixed: bool) {
+    holds(
+        host,
+        c,
+        mode,
+        md::VR_av,
+        1.5e-5,
+        &[-1e-9, f64::NAN, f64::INFINITY],
+    );
+    holds(
+        host,
+        c,
+        mode,
+        md::VR_Qp,
+        4e-4,
+        &[f64::NAN, f64::NEG_INFINITY],
+    );
+    holds(host, c, mode, md::VR_Pt, 2e4, &[f64::NAN, f64::INFINITY]);
+    holds(host, c, mode, md::VR_yo, 2.9e-3, &[-1e-6, f64::NAN]);
+    if fixed {
+        holds(host, c, mode, md::VR_rho, 880.0, &[0.0, -1.0, f64::NAN]);
+        holds(host, c, mode, md::VR_Cds, 0.7, &[1.01, 0.0]);
+    } else {
+        host.take();
+        let before = bits(c);
+        for x in [get(c, md::VR_rho), 880.0] {
+            assert_eq!(
+                set(c, md::VR_rho, x),
+                ERROR,
+                "{mode}: fixed rho = {x} accepted"
+            );
+            assert!(host.logged(ERROR, "fmi3SetFloat64"), "{mode}: no message");
+        }
+        assert_eq!(
+            bits(c),
+            before,
+            "{mode}: a refused fixed parameter changed a value"
+        );
+    }
+    host.take();
+    let before = bits(c);
+    let (vr, v) = ([md::VR_yo, md::VR_av, md::VR_Qp], [3e-3, 1e-5, f64::NAN]);
+    assert_eq!(
+        set_all(c, &vr, &v),
+        ERROR,
+        "{mode}: multi-value set accepted"
+    );
+    assert_eq!(
+        bits(c),
+        before,
+        "{mode}: a multi-value set was partly applied"
+    );
+}
+
+#[test]
+fn a_rejected_set_leaves_the_value_that_was_set() {
+    let host = Host::new();
+    let c = instantiate_cs(&host, "set", None);
+    assert!(!c.is_null(), "{:?}", host.take());
+    enter_init(c, 1e-6, None);
+    check_mode(&host, c, "initialization mode", true);
+    exit_init(c);
+    assert_eq!(step(c, 0.0, 1e-3).0, OK);
+    check_mode(&host, c, "step mode", false);
+    assert_eq!(step(c, 1e-3, 1e-3).0, OK);
+    unsafe { (api().fmi3FreeInstance)(c) };
+}
