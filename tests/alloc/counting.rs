@@ -1,22 +1,22 @@
 //! A counting global allocator (wrapping `System`): counts the allocations
-//! (alloc, alloc_zeroed, realloc) this thread makes while counting is on.
+//! (alloc, alloc_zeroed, realloc) each thread makes while its counting is on.
+//! The count is per thread, so that tests running in parallel (and the panic
+//! messages of a failing one) never add to another test's count.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
 thread_local! {
     static ON: Cell<bool> = const { Cell::new(false) };
+    static COUNT: Cell<usize> = const { Cell::new(0) };
 }
 
 fn note() {
     // try_with: the allocator may run while thread-locals are torn down.
     if ON.try_with(Cell::get).unwrap_or(false) {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        let _ = COUNT.try_with(|c| c.set(c.get() + 1));
     }
 }
 
@@ -41,13 +41,23 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// Counting stays off after a panic in `f` (the panic's own allocations are not counted).
+struct Off;
+
+impl Drop for Off {
+    fn drop(&mut self) {
+        ON.with(|c| c.set(false));
+    }
+}
+
 /// `f()` and the number of allocations it made on this thread.
 pub fn counted<R>(f: impl FnOnce() -> R) -> (R, usize) {
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = COUNT.with(Cell::get);
+    let off = Off;
     ON.with(|c| c.set(true));
     let r = f();
-    ON.with(|c| c.set(false));
-    (r, ALLOCATIONS.load(Ordering::SeqCst) - before)
+    drop(off);
+    (r, COUNT.with(Cell::get) - before)
 }
 
 #[test]
