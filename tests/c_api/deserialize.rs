@@ -81,14 +81,6 @@ fn cs_at(t_end: f64) -> Cs {
     Cs { host, c }
 }
 
-fn all_reals(c: fmi2Component) -> Vec<u64> {
-    md::VARIABLES
-        .iter()
-        .filter(|v| v.ty == fmi_md::vars::VarType::Real)
-        .map(|v| get(c, v.vr).to_bits())
-        .collect()
-}
-
 fn serialize(c: fmi2Component, s: fmi2FMUstate) -> Vec<u8> {
     let mut n = 0;
     assert_eq!(unsafe { fmi2SerializedFMUstateSize(c, s, &mut n) }, OK);

@@ -11,14 +11,6 @@ use crate::support::*;
 
 const BAD_ANY: [f64; 3] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
 
-fn all_reals(c: fmi2Component) -> Vec<u64> {
-    md::VARIABLES
-        .iter()
-        .filter(|v| v.ty == fmi_md::vars::VarType::Real)
-        .map(|v| get(c, v.vr).to_bits())
-        .collect()
-}
-
 /// Where fmi2GetReal is legal (not in the instantiated state, FMI 2.0
 /// table 4.2.4), reads every Real; else nothing.
 fn snapshot(c: fmi2Component, readable: bool) -> Vec<u64> {

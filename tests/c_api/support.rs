@@ -39,6 +39,16 @@ pub fn get(c: fmi2Component, vr: u32) -> f64 {
     v
 }
 
+/// The bits of every Real variable (fmi2GetReal one by one, in the
+/// description's order).
+pub fn all_reals(c: fmi2Component) -> Vec<u64> {
+    md::VARIABLES
+        .iter()
+        .filter(|v| v.ty == fmi_md::vars::VarType::Real)
+        .map(|v| get(c, v.vr).to_bits())
+        .collect()
+}
+
 pub fn derivatives(c: fmi2Component) -> [f64; NX] {
     let mut d = [f64::NAN; NX];
     assert_eq!(unsafe { fmi2GetDerivatives(c, d.as_mut_ptr(), NX) }, OK);

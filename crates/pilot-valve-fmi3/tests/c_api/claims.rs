@@ -11,15 +11,6 @@
 
 use crate::support::*;
 
-/// Every Float64 variable's value reference (the FMI 2.0 Reals; `time` aside).
-fn reals() -> Vec<u32> {
-    md::VARIABLES
-        .iter()
-        .filter(|v| v.ty == fmi_md::vars::VarType::Real)
-        .map(|v| v.vr)
-        .collect()
-}
-
 fn bits(c: fmi3Instance) -> Vec<u64> {
     get_all(c, &reals()).iter().map(|x| x.to_bits()).collect()
 }

@@ -29,14 +29,6 @@ fn payload(b: &[u8]) -> (usize, std::ops::Range<usize>) {
     (len_at, len_at + 8..len_at + 8 + n)
 }
 
-fn reals() -> Vec<u32> {
-    md::VARIABLES
-        .iter()
-        .filter(|v| v.ty == fmi_md::vars::VarType::Real)
-        .map(|v| v.vr)
-        .collect()
-}
-
 fn serialize(c: fmi3Instance, s: fmi3FMUState) -> Vec<u8> {
     let api = api();
     let mut n = 0usize;

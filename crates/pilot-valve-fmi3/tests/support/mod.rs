@@ -421,6 +421,15 @@ pub fn exit_init(c: fmi3Instance) {
     assert_eq!(unsafe { (api().fmi3ExitInitializationMode)(c) }, OK);
 }
 
+/// Every Float64 variable's value reference (the FMI 2.0 Reals; `time` aside).
+pub fn reals() -> Vec<u32> {
+    md::VARIABLES
+        .iter()
+        .filter(|v| v.ty == fmi_md::vars::VarType::Real)
+        .map(|v| v.vr)
+        .collect()
+}
+
 pub fn get(c: fmi3Instance, vr: u32) -> f64 {
     let mut v = f64::NAN;
     assert_eq!(
