@@ -190,4 +190,5 @@ def test_libcosim_runner_drives_the_valve_alone(fmu_path, tmp_path):
     assert np.all(d["Qp"][1:] == 5e-4)
     p_open = util.p_open_analytic()
     assert abs(P[int(round(0.1 / H))] - p_open) < 0.005 * p_open
+    # util.S1_P_SS is a regression pin (the model's own S1 figure; docs/CLAIMS.md)
     assert abs(P[int(round(0.9 / H))] - util.S1_P_SS) < 0.005 * util.S1_P_SS

@@ -82,6 +82,7 @@ def test_defaults_match_the_model_md_figures(sweep):
     cracking pressure, a pilot that settles (no chatter), 2 % settled within 50 ms."""
     _, rows = sweep
     r = rows[5]
+    # util.S1_P_SS is a regression pin (the model's own S1 figure; docs/CLAIMS.md)
     assert abs(r["p_rated"] - util.S1_P_SS) < 0.005 * util.S1_P_SS, r["p_rated"]
     assert r["p_rated"] > r["p_crack"] and r["override"] == pytest.approx(r["p_rated"] - r["p_crack"])
     assert r["chatter"] is False or r["chatter"] == False  # noqa: E712

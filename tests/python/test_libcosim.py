@@ -63,6 +63,7 @@ def test_libcosim_s1_two_instances(fmu_path):
         print(f"libcosim {name}: P(0.1) {p_open / BAR:.4f}, peak {peaks[j] / BAR:.3f}, "
               f"P(0.9) {p_ss / BAR:.4f}, P1 {samples[0.9][j][1] / BAR:.4f}, "
               f"P2 {samples[0.9][j][2] / BAR:.4f} bar, P(1.5) {p_end / BAR:.4f} bar")
+        # util.S1_P_SS is a regression pin (the model's own S1 figure; docs/CLAIMS.md)
         assert abs(p_ss - util.S1_P_SS) <= 0.005 * util.S1_P_SS, p_ss / BAR
         assert abs(p_open - util.p_open_analytic()) < 0.01 * BAR
         assert abs(p_end - util.p_open_analytic()) < 0.01 * BAR

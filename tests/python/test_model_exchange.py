@@ -138,6 +138,7 @@ def test_s1_by_cvode_agrees_with_co_simulation(s1_me, s1_hold_1ms, s1_ramp_1ms):
     # The figures of docs/model.md 9 hold for the ME run too: relief at 109.26 bar (0.5 %), back
     # at the closed-form DCV-open 7.071 bar (0.01 bar).
     k = int(round(util.T_STEADY / 1e-3))
+    # util.S1_P_SS is a regression pin (the model's own S1 figure; docs/CLAIMS.md)
     assert abs(me["P"][k] - util.S1_P_SS) < 0.005 * util.S1_P_SS, me["P"][k] / util.BAR
     assert abs(me["P"][-1] - util.p_open_analytic()) < 0.01 * util.BAR
 

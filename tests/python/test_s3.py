@@ -70,6 +70,7 @@ def test_s3_figures(s3_runs):
     t = np.arange(1501) * 1e-3
     k = util.key_figures(t, *out.T)
     print("S3 (1e-5 s steps, sampled at 1 ms):", k.table())
+    # util.S1_P_SS is a regression pin (the model's own S1 figure; docs/CLAIMS.md)
     assert abs(k.P_ss - util.S1_P_SS) <= 0.005 * util.S1_P_SS, k.P_ss / BAR
     assert abs(k.P_open - util.p_open_analytic()) < 0.01 * BAR
     assert abs(k.P_end - util.p_open_analytic()) < 0.01 * BAR

@@ -76,6 +76,7 @@ def test_yo_tuned_during_run_moves_set_pressure(unzipdir, md):
     print(f"100 bar: {p_100 / BAR:.4f} bar (ripple {(hi1 - lo1) / BAR:.2e}); tuned to 200 bar: "
           f"{p_tuned / BAR:.4f} bar (ripple {(hi_t - lo_t) / BAR:.2e}); fresh 200 bar: "
           f"{p_fresh / BAR:.4f} bar (ripple {(hi_f - lo_f) / BAR:.2e}); ky dyo / aP0 = {expected / BAR:.2f} bar")
+    # util.S1_P_SS is a regression pin (the model's own S1 figure; docs/CLAIMS.md)
     assert abs(p_100 - util.S1_P_SS) <= 0.005 * util.S1_P_SS
     assert abs(p_tuned - p_fresh) <= 0.01 * BAR
     assert 0.8 * expected <= p_tuned - p_100 <= 1.2 * expected
