@@ -7,7 +7,8 @@
 //!   variable bit for bit as before the call), after which a normal step runs;
 //! - a rejected fmi3SetFloat64 leaves the value that was set (and every other
 //!   Float64) exactly as it was, for inputs, the tunable `yo` and a fixed
-//!   parameter, in Initialization Mode and in Step Mode.
+//!   parameter, in Initialization Mode and Step Mode (Co-Simulation) and in
+//!   Initialization, Event and Continuous-Time Mode (Model Exchange).
 
 use crate::support::*;
 
@@ -71,48 +72,48 @@ fn holds(host: &Host, c: fmi3Instance, mode: &str, vr: u32, ok: f64, bad: &[f64]
     }
 }
 
-fn check_mode(host: &Host, c: fmi3Instance, mode: &str, fixed: bool) {
-    holds(
-        host,
-        c,
-        mode,
-        md::VR_av,
-        1.5e-5,
-        &[-1e-9, f64::NAN, f64::INFINITY],
-    );
-    holds(
-        host,
-        c,
-        mode,
-        md::VR_Qp,
-        4e-4,
-        &[f64::NAN, f64::NEG_INFINITY],
-    );
-    holds(host, c, mode, md::VR_Pt, 2e4, &[f64::NAN, f64::INFINITY]);
-    holds(host, c, mode, md::VR_yo, 2.9e-3, &[-1e-6, f64::NAN]);
-    if fixed {
-        holds(host, c, mode, md::VR_rho, 880.0, &[0.0, -1.0, f64::NAN]);
-        holds(host, c, mode, md::VR_Cds, 0.7, &[1.01, 0.0]);
-    } else {
-        host.take();
-        let before = bits(c);
-        for x in [get(c, md::VR_rho), 880.0] {
-            assert_eq!(
-                set(c, md::VR_rho, x),
-                ERROR,
-                "{mode}: fixed rho = {x} accepted"
-            );
-            assert!(host.logged(ERROR, "fmi3SetFloat64"), "{mode}: no message");
-        }
-        assert_eq!(
-            bits(c),
-            before,
-            "{mode}: a refused fixed parameter changed a value"
-        );
-    }
+/// Which kinds a mode lets the master set.
+#[derive(Clone, Copy, PartialEq)]
+enum Settable {
+    /// Inputs and every parameter (Initialization Mode).
+    All,
+    /// Inputs and the tunable `yo` (CS Step Mode, ME Event Mode).
+    Tunable,
+    /// Inputs only (ME Continuous-Time Mode).
+    Inputs,
+}
+
+/// Every value of `vr` refused with a message; nothing changes.
+fn refused(host: &Host, c: fmi3Instance, mode: &str, vr: u32, tries: &[f64]) {
     host.take();
     let before = bits(c);
-    let (vr, v) = ([md::VR_yo, md::VR_av, md::VR_Qp], [3e-3, 1e-5, f64::NAN]);
+    for &x in tries {
+        assert_eq!(set(c, vr, x), ERROR, "{mode}: vr {vr} = {x} accepted");
+        assert!(host.logged(ERROR, "fmi3SetFloat64"), "{mode}: no message");
+    }
+    assert_eq!(bits(c), before, "{mode}: a refused set changed a value");
+}
+
+fn check_mode(host: &Host, c: fmi3Instance, mode: &str, settable: Settable) {
+    let h = |vr: u32, ok: f64, bad: &[f64]| holds(host, c, mode, vr, ok, bad);
+    h(md::VR_av, 1.5e-5, &[-1e-9, f64::NAN, f64::INFINITY]);
+    h(md::VR_Qp, 4e-4, &[f64::NAN, f64::NEG_INFINITY]);
+    h(md::VR_Pt, 2e4, &[f64::NAN, f64::INFINITY]);
+    if settable == Settable::Inputs {
+        refused(host, c, mode, md::VR_yo, &[get(c, md::VR_yo), 2.9e-3]);
+    } else {
+        h(md::VR_yo, 2.9e-3, &[-1e-6, f64::NAN]);
+    }
+    if settable == Settable::All {
+        h(md::VR_rho, 880.0, &[0.0, -1.0, f64::NAN]);
+        h(md::VR_Cds, 0.7, &[1.01, 0.0]);
+    } else {
+        refused(host, c, mode, md::VR_rho, &[get(c, md::VR_rho), 880.0]);
+    }
+    refused(host, c, mode, md::VR_P, &[1e6]);
+    host.take();
+    let before = bits(c);
+    let (vr, v) = ([md::VR_Pt, md::VR_av, md::VR_Qp], [3e3, 1e-5, f64::NAN]);
     assert_eq!(
         set_all(c, &vr, &v),
         ERROR,
@@ -131,10 +132,33 @@ fn a_rejected_set_leaves_the_value_that_was_set() {
     let c = instantiate_cs(&host, "set", None);
     assert!(!c.is_null(), "{:?}", host.take());
     enter_init(c, 1e-6, None);
-    check_mode(&host, c, "initialization mode", true);
+    check_mode(&host, c, "CS initialization mode", Settable::All);
     exit_init(c);
     assert_eq!(step(c, 0.0, 1e-3).0, OK);
-    check_mode(&host, c, "step mode", false);
+    check_mode(&host, c, "CS step mode", Settable::Tunable);
     assert_eq!(step(c, 1e-3, 1e-3).0, OK);
+    unsafe { (api().fmi3FreeInstance)(c) };
+}
+
+#[test]
+fn a_rejected_set_leaves_the_value_that_was_set_in_model_exchange() {
+    let host = Host::new();
+    let c = instantiate_me(&host, "set-me");
+    assert!(!c.is_null(), "{:?}", host.take());
+    enter_init(c, 1e-6, None);
+    check_mode(&host, c, "ME initialization mode", Settable::All);
+    exit_init(c);
+    check_mode(&host, c, "ME event mode", Settable::Tunable);
+    let mut b = [fmi3True; 5];
+    let mut t = f64::NAN;
+    unsafe {
+        let s = (api().fmi3UpdateDiscreteStates)(
+            c, &mut b[0], &mut b[1], &mut b[2], &mut b[3], &mut b[4], &mut t,
+        );
+        assert_eq!(s, OK);
+        assert_eq!((api().fmi3EnterContinuousTimeMode)(c), OK);
+    }
+    check_mode(&host, c, "ME continuous-time mode", Settable::Inputs);
+    refused(&host, c, "ME continuous-time mode", DERS[0], &[1.0]);
     unsafe { (api().fmi3FreeInstance)(c) };
 }
