@@ -6,6 +6,7 @@
 mod deserialize;
 mod directional;
 mod exports;
+mod global_state;
 mod limits;
 mod model_exchange;
 mod rejected_set;

@@ -8,9 +8,24 @@
 //! - a rejected fmi3SetFloat64 leaves the value that was set (and every other
 //!   Float64) exactly as it was, for inputs, the tunable `yo` and a fixed
 //!   parameter, in Initialization Mode and Step Mode (Co-Simulation) and in
-//!   Initialization, Event and Continuous-Time Mode (Model Exchange).
+//!   Initialization, Event and Continuous-Time Mode (Model Exchange);
+//! - no global mutable state in the binary (`tests/common/global_state.rs`).
 
 use crate::support::*;
+
+#[path = "../../../../tests/common/global_state.rs"]
+mod global_state;
+
+/// No global mutable state in the FMI 3.0 binary either (README, Guarantees: Threads).
+#[test]
+#[cfg_attr(
+    windows,
+    ignore = "runs binutils' objdump on an ELF; the Windows DLL is built from the same code"
+)]
+fn the_cdylib_has_no_writable_static_of_ours() {
+    let found = global_state::writable_symbols_of_ours(&cdylib());
+    assert!(found.is_empty(), "mutable statics: {found:#?}");
+}
 
 fn bits(c: fmi3Instance) -> Vec<u64> {
     get_all(c, &reals()).iter().map(|x| x.to_bits()).collect()
