@@ -3,11 +3,21 @@
 //! bits) from `expm1` by its Taylor series with argument halving, written here
 //! from the definitions (no libm involved), so that its own error is far below
 //! half an ulp of a double. The claim held: at most 1 ulp from the correctly
-//! rounded value everywhere (both branches, the switch at 0.55, saturation,
-//! tiny arguments, and `vx / vs` of the friction law (14) for the default
-//! `vs` = 1e-4 m/s at velocities from 1e-9 to 10 m/s).
+//! rounded value everywhere with glibc's `exp` ([`MAX_ULP`]: both branches, the
+//! switch at 0.55, saturation, tiny arguments, and `vx / vs` of the friction law
+//! (14) for the default `vs` = 1e-4 m/s at velocities from 1e-9 to 10 m/s).
 
 use rodas::math::tanh;
+
+/// The claim: at most 1 ulp from the correctly rounded value with glibc's `exp`
+/// (Linux; measured on x86_64 and aarch64). The `exp` branch (`|x| >= 0.55`) rests
+/// on the C library's `exp`: under Wine (msvcrt) 56 of the 1,280,000 results are
+/// 2 ulp off (worst 1.61 ulp from the exact value), so elsewhere the bound is 2.
+const MAX_ULP: u64 = if cfg!(all(target_os = "linux", target_env = "gnu")) {
+    1
+} else {
+    2
+};
 
 /// A double-double number `hi + lo`, `|lo| <= ulp(hi) / 2`.
 #[derive(Clone, Copy, Debug)]
@@ -22,6 +32,25 @@ fn two_sum(a: f64, b: f64) -> Dd {
     Dd {
         hi: s,
         lo: (a - (s - bb)) + (b - bb),
+    }
+}
+
+/// Veltkamp's split of `a` into two 26-bit halves, `a = hi + lo` exactly.
+fn split(a: f64) -> (f64, f64) {
+    let c = 134_217_729.0 * a; // 2^27 + 1
+    let hi = c - (c - a);
+    (hi, a - hi)
+}
+
+/// Dekker's exact product `a b = p + e` (no fused multiply-add: the C
+/// library's `fma`, which `f64::mul_add` calls on x86_64 without FMA, is not
+/// exact everywhere; Wine's is not).
+fn two_prod(a: f64, b: f64) -> Dd {
+    let p = a * b;
+    let ((ah, al), (bh, bl)) = (split(a), split(b));
+    Dd {
+        hi: p,
+        lo: ((ah * bh - p) + ah * bl + al * bh) + al * bl,
     }
 }
 
@@ -44,9 +73,8 @@ impl Dd {
         quick(s.hi, s.lo + t.lo)
     }
     fn mul(self, o: Dd) -> Dd {
-        let p = self.hi * o.hi;
-        let e = self.hi.mul_add(o.hi, -p);
-        quick(p, e + (self.hi * o.lo + self.lo * o.hi))
+        let p = two_prod(self.hi, o.hi);
+        quick(p.hi, p.lo + (self.hi * o.lo + self.lo * o.hi))
     }
     fn div(self, o: Dd) -> Dd {
         let q1 = self.hi / o.hi;
@@ -148,25 +176,25 @@ fn within_one_ulp_of_the_correctly_rounded_value_over_a_dense_sweep() {
     xs.extend((0..m).map(|k| 10f64.powf(-300.0 + 300.0 * k as f64 / m as f64)));
     // The friction law (14): vx / vs at the default vs = 1e-4 m/s, |vx| 1e-9..10 m/s.
     xs.extend((0..m).map(|k| 10f64.powf(-9.0 + 10.0 * k as f64 / m as f64) / 1e-4));
-    let (mut worst, mut worst_x, mut off_by_one) = (0.0f64, 0.0, 0usize);
+    let (mut worst, mut worst_x, mut off) = (0.0f64, 0.0, [0usize; 4]);
+    let mut first_bad = None;
     for &x in &xs {
         let r = tanh_dd(x);
         for (t, sign) in [(tanh(x), 1.0), (-tanh(-x), -1.0)] {
             let (e, steps) = error(t, r);
-            assert!(
-                steps <= 1,
-                "x = {}: {t:e} is {steps} ulp from {:e}",
-                sign * x,
-                r.hi
-            );
-            off_by_one += usize::from(steps == 1);
+            off[(steps as usize).min(3)] += 1;
+            if steps > MAX_ULP && first_bad.is_none() {
+                let x = sign * x;
+                first_bad = Some(format!("x = {x}: {t:e} is {steps} ulp from {:e}", r.hi));
+            }
             if e > worst {
                 (worst, worst_x) = (e, x);
             }
         }
     }
     println!(
-        "{} points: worst error {worst:.3} ulp at x = {worst_x:e}; {off_by_one} results 1 ulp from the correctly rounded value",
+        "{} points: worst error {worst:.3} ulp at x = {worst_x:e}; results 0 / 1 / 2 / more ulp from the correctly rounded value: {off:?}",
         xs.len()
     );
+    assert!(first_bad.is_none(), "{}", first_bad.unwrap());
 }
