@@ -3,7 +3,11 @@
 //! derivatives against finite differences (`cargo test --test c_api`).
 #![allow(non_snake_case)]
 
+mod deserialize;
 mod directional;
 mod exports;
+mod global_state;
+mod limits;
 mod model_exchange;
+mod rejected_set;
 mod support;

@@ -6,6 +6,7 @@
 
 mod faults;
 mod fuzz;
+mod step_limit;
 mod support;
 mod threads;
 mod valgrind_driver;

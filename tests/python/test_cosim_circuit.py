@@ -84,6 +84,7 @@ def compare(ref, co, skip_first=False, h=H):
 
 
 # docs/defaults.md's data sheet, 100 bar setting, rising branch: P at 1 and 120 L/min [bar]
+# (regression pins: the project's own data sheet of the model, not independent values)
 P_1LPM, P_120LPM = 108.2, 113.5
 
 
@@ -189,4 +190,5 @@ def test_libcosim_runner_drives_the_valve_alone(fmu_path, tmp_path):
     assert np.all(d["Qp"][1:] == 5e-4)
     p_open = util.p_open_analytic()
     assert abs(P[int(round(0.1 / H))] - p_open) < 0.005 * p_open
+    # util.S1_P_SS is a regression pin (the model's own S1 figure; docs/CLAIMS.md)
     assert abs(P[int(round(0.9 / H))] - util.S1_P_SS) < 0.005 * util.S1_P_SS
