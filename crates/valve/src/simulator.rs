@@ -4,7 +4,7 @@
 
 use crate::model::{self, idx, Inputs, Outputs, Params, State, N_STATES};
 use nalgebra::{SMatrix, SVector};
-use rodas::solver::{OdeSystem, Rodas4, SolverError, SolverOptions, Stats};
+use rodas::solver::{levers, OdeSystem, Rodas4, SolverError, SolverOptions, Stats};
 use serde::{Deserialize, Serialize};
 use std::ops::ControlFlow;
 
@@ -41,6 +41,13 @@ pub const MIN_RTOL: f64 = 1e-9;
 
 /// Relative size of an input change below which it is not treated as a jump.
 const JUMP_TOL: f64 = 1e-12;
+
+/// All input slopes zero (held inputs).
+const NO_SLOPE: Inputs = Inputs {
+    av: 0.0,
+    Qp: 0.0,
+    Pt: 0.0,
+};
 
 /// Inputs as a function of time inside a step: `u(t) = base + slope (t - t_base)`,
 /// `av` clamped at 0 (docs/model.md 9).
@@ -107,11 +114,23 @@ impl OdeSystem<N_STATES> for ValveOde<'_> {
 }
 
 /// A valve being simulated. `Clone` is a memcpy (no heap): FMU states are clones.
+///
+/// The valve is at time `t` in state `x` (a communication point). The integrator
+/// may be ahead of it: [`Self::advance_to`] takes steps of the error control's own
+/// size and interpolates at the communication point with the last step's dense
+/// output, so that held inputs cost no step shortened to land (1 ms communication
+/// steps on a settled valve whose steps are longer). Anything that changes the
+/// right-hand side after `t` (inputs, slopes, parameters, state) first rewinds the
+/// integrator to `(t, x)`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ValveSim {
     params: Params,
     ramp: InputRamp,
     solver: Rodas4<N_STATES>,
+    /// The communication point [s] (`<= solver.t()`).
+    t: f64,
+    /// The state at `t`.
+    x: State,
 }
 
 fn options(rtol: f64) -> Result<SolverOptions<N_STATES>, SolverError> {
@@ -155,26 +174,70 @@ impl ValveSim {
             params,
             ramp,
             solver,
+            t: t0,
+            x: x0,
         })
     }
 
     /// Current time [s].
     #[must_use]
     pub fn t(&self) -> f64 {
-        self.solver.t()
+        self.t
     }
 
     /// Current state `[P, P1, P2, x, vx, y, vy]` [Pa, Pa, Pa, m, m/s, m, m/s].
     #[must_use]
     pub fn state(&self) -> &State {
-        self.solver.y()
+        &self.x
     }
 
     /// Replace the state at the current time (restarts the integrator).
     pub fn set_state(&mut self, x: State) -> Result<(), SolverError> {
-        self.solver.set_state(self.solver.t(), x)?;
+        self.solver.set_state(self.t, x)?;
+        self.x = x;
         self.solver.restart();
         Ok(())
+    }
+
+    /// The integrator is where the valve is, `(t, x)` (not ahead of it), and its
+    /// dense output (if ahead) covers `t`: false only for a crafted FMU state.
+    #[must_use]
+    pub fn is_consistent(&self) -> bool {
+        let ts = self.solver.t();
+        let finite = self.t.is_finite() && self.x.iter().all(|v| v.is_finite());
+        let covered = ts == self.t
+            || self
+                .solver
+                .last_step()
+                .is_some_and(|(t0, t1)| t0 <= self.t && self.t < t1);
+        finite && covered
+    }
+
+    /// Bring the integrator back to the communication point `(t, x)` when it is
+    /// ahead of it (before the right-hand side after `t` changes). The step-size
+    /// proposal and the controller's history are kept.
+    fn rewind(&mut self) {
+        if self.solver.t() != self.t {
+            // (t, x) are finite: they came from the integrator
+            let _ = self.solver.set_state(self.t, self.x);
+        }
+    }
+
+    /// Follow the integrator to where it is (after it stopped without reaching a
+    /// target: an error, or one step of [`Self::step_towards`]).
+    fn catch_up(&mut self) {
+        self.t = self.solver.t();
+        self.x = *self.solver.y();
+    }
+
+    /// The valve at `t_end` inside the integrator's last step (or at its end).
+    fn land(&mut self, t_end: f64) {
+        self.x = if t_end == self.solver.t() {
+            *self.solver.y()
+        } else {
+            self.solver.dense_output(t_end).unwrap_or(*self.solver.y())
+        };
+        self.t = t_end;
     }
 
     /// Parameters in force.
@@ -186,6 +249,7 @@ impl ValveSim {
     /// Replace the parameters (e.g. the tunable `yo`); restarts the integrator.
     pub fn set_params(&mut self, p: Params) {
         if p != self.params {
+            self.rewind();
             self.params = p;
             self.solver.restart();
         }
@@ -194,14 +258,14 @@ impl ValveSim {
     /// The inputs at the current time (ramps evaluated, `av` clamped at 0).
     #[must_use]
     pub fn inputs(&self) -> Inputs {
-        self.ramp.at(self.t()).0
+        self.ramp.at(self.t).0
     }
 
     /// The time derivatives of the inputs now [unit/s]: the slopes in force,
     /// zero for an `av` clamped at 0.
     #[must_use]
     pub fn input_rates(&self) -> Inputs {
-        self.ramp.at(self.t()).1
+        self.ramp.at(self.t).1
     }
 
     /// The input slopes in force [unit/s].
@@ -221,28 +285,38 @@ impl ValveSim {
         ]
         .iter()
         .any(|&(a, b, scale)| (a - b).abs() > JUMP_TOL * (scale + a.abs().max(b.abs())));
-        self.ramp = InputRamp {
-            base: u,
-            slope: Inputs {
-                av: 0.0,
-                Qp: 0.0,
-                Pt: 0.0,
-            },
-            t_base: self.t(),
-        };
+        self.hold(u);
         if jumped {
             self.solver.restart();
         }
     }
 
+    /// Hold the inputs at `u` from now on, rewinding the integrator unless they
+    /// were held at exactly `u` already (a master setting the same value again).
+    fn hold(&mut self, u: Inputs) {
+        let held = InputRamp {
+            base: u,
+            slope: NO_SLOPE,
+            t_base: self.t,
+        };
+        if !(self.ramp.slope == NO_SLOPE && self.ramp.base == u) {
+            self.rewind();
+        }
+        self.ramp = held;
+    }
+
     /// Set the input slopes [unit/s]: from now on `u(t) = u(now) + du (t - now)`,
     /// `av` clamped at 0 (fmi2SetRealInputDerivatives).
     pub fn set_input_slopes(&mut self, du: Inputs) {
+        if du == NO_SLOPE && self.ramp.slope == NO_SLOPE {
+            return; // held, and held it stays: the same right-hand side
+        }
+        self.rewind();
         let base = self.inputs();
         self.ramp = InputRamp {
             base,
             slope: du,
-            t_base: self.t(),
+            t_base: self.t,
         };
     }
 
@@ -261,48 +335,81 @@ impl ValveSim {
     /// Change the relative tolerance (the absolute ones follow, see [`NOMINAL`]).
     pub fn set_rtol(&mut self, rtol: f64) -> Result<(), SolverError> {
         let opts = options(rtol)?;
-        let (t, y) = (self.solver.t(), *self.solver.y());
-        let mut solver = Rodas4::new(t, y, opts)?;
+        let mut solver = Rodas4::new(self.t, self.x, opts)?;
         std::mem::swap(&mut self.solver, &mut solver);
         Ok(())
     }
 
-    /// Integrate to exactly `t_end`. On error the valve stays at the last accepted
-    /// step (`t()` tells where).
+    /// Integrate to `t_end`: the integrator steps until it reaches or passes it,
+    /// the state at `t_end` is its dense output there (or the step's end). On
+    /// error the valve stays at the last accepted step (`t()` tells where).
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
-        let ode = ValveOde {
-            params: &self.params,
-            ramp: self.ramp,
-        };
-        self.solver.advance_to(&ode, t_end)
+        while !self.step_towards(t_end)? {}
+        Ok(())
     }
 
-    /// Like [`Self::advance_to`], calling `on_step(t, x)` after every accepted step.
+    /// Integrate to exactly `t_end`, the last step shortened to land on it,
+    /// calling `on_step(t, x)` after every accepted step (e.g. to record every
+    /// step for a figure).
     pub fn advance_to_with<F: FnMut(f64, &State)>(
         &mut self,
         t_end: f64,
         on_step: F,
     ) -> Result<(), SolverError> {
+        if !(t_end.is_finite() && t_end >= self.t) {
+            return Err(SolverError::InvalidTarget { t: self.t, t_end });
+        }
+        self.rewind();
         let ode = ValveOde {
             params: &self.params,
             ramp: self.ramp,
         };
-        self.solver.advance_to_with(&ode, t_end, on_step)
+        let r = self.solver.advance_to_with(&ode, t_end, on_step);
+        self.catch_up();
+        r
     }
 
-    /// One accepted integrator step towards `t_end` (the last one lands on it);
-    /// returns whether `t_end` was reached. Calls of this until it returns true
-    /// take exactly the steps of one [`Self::advance_to`] to `t_end`, bit for bit,
-    /// as long as nothing is changed in between (the FMI 3.0 intermediate
-    /// updates look at every internal step this way). On error the valve stays
-    /// at the last accepted step.
+    /// One accepted integrator step towards `t_end` (none when the integrator's
+    /// last step covers it already); returns whether `t_end` was reached, the
+    /// valve then at `t_end` as after [`Self::advance_to`], else at the step. Calls
+    /// of this until it returns true are exactly one [`Self::advance_to`] to
+    /// `t_end`, bit for bit, as long as nothing is changed in between (the FMI 3.0
+    /// intermediate updates look at every internal step this way). On error the
+    /// valve stays at the last accepted step.
     pub fn step_towards(&mut self, t_end: f64) -> Result<bool, SolverError> {
+        if !(t_end.is_finite() && t_end >= self.t) {
+            return Err(SolverError::InvalidTarget { t: self.t, t_end });
+        }
+        if t_end == self.t {
+            return Ok(true);
+        }
+        let exact = levers::off(levers::STEP_PAST);
+        if exact {
+            self.rewind();
+        }
         let ode = ValveOde {
             params: &self.params,
             ramp: self.ramp,
         };
-        self.solver
-            .advance_until(&ode, t_end, |_, _| ControlFlow::Break(()))
+        let reached = if exact {
+            self.solver
+                .advance_until(&ode, t_end, |_, _| ControlFlow::Break(()))
+        } else if self.solver.t() >= t_end {
+            Ok(true) // inside the integrator's last step already
+        } else {
+            self.solver
+                .advance_past_until(&ode, t_end, |_, _| ControlFlow::Break(()))
+        };
+        match reached {
+            Ok(true) => {
+                self.land(t_end);
+                Ok(true)
+            }
+            other => {
+                self.catch_up();
+                other
+            }
+        }
     }
 
     /// Set the inputs at the current time as a continuous change (FMI 3.0
@@ -311,15 +418,7 @@ impl ValveSim {
     /// integrator keeps its step-size history (the error control takes care of
     /// the small change a sampled input makes).
     pub fn set_inputs_continuous(&mut self, u: Inputs) {
-        self.ramp = InputRamp {
-            base: u,
-            slope: Inputs {
-                av: 0.0,
-                Qp: 0.0,
-                Pt: 0.0,
-            },
-            t_base: self.t(),
-        };
+        self.hold(u);
     }
 
     /// Most integrator steps (accepted and rejected) one call may take.

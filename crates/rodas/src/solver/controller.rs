@@ -29,6 +29,10 @@ pub(crate) struct Controller {
     h_acc: f64,
     /// Its error norm (at least [`ERR_FLOOR`]).
     err_acc: f64,
+    /// The last accepted step, full or landing [s], and its error norm as it was
+    /// (no floor): for [`Controller::predicted_error`].
+    h_raw: f64,
+    err_raw: f64,
     /// The previous attempt was rejected.
     rejected: bool,
     /// No step accepted since construction or `restart`.
@@ -40,6 +44,8 @@ impl Default for Controller {
         Self {
             h_acc: 0.0,
             err_acc: ERR_FLOOR,
+            h_raw: 0.0,
+            err_raw: f64::INFINITY,
             rejected: false,
             first: true,
         }
@@ -68,6 +74,7 @@ impl Controller {
         }
         self.h_acc = h;
         self.err_acc = err.max(ERR_FLOOR);
+        (self.h_raw, self.err_raw) = (h, err);
         self.rejected = false;
         self.first = false;
         h_new
@@ -91,9 +98,24 @@ impl Controller {
         if self.rejected {
             h_new = h_new.min(h_natural);
         }
+        (self.h_raw, self.err_raw) = (h, err);
         self.rejected = false;
         self.first = false;
         h_new
+    }
+
+    /// The error norm a step of `h` is expected to have, from the last accepted
+    /// step (`err ~ h^4` for the 3rd-order estimate); infinite without history
+    /// (after a restart) or after a rejection.
+    #[inline]
+    #[must_use]
+    pub(crate) fn predicted_error(&self, h: f64) -> f64 {
+        if self.h_raw > 0.0 && !self.rejected {
+            let r = h / self.h_raw;
+            self.err_raw * (r * r) * (r * r)
+        } else {
+            f64::INFINITY
+        }
     }
 
     /// Step `h` failed the error test (`err > 1`): the step size to retry with.
@@ -140,15 +162,24 @@ mod tests {
         // a landing step whose error is already large: shrink to what it predicts
         let h = c.accept_landing(1e-5, 0.5, 1e-2);
         assert!(h > 1e-5 && h < 1.1e-5, "{h}");
-        // the history is untouched
-        assert_eq!(
-            c,
-            Controller {
-                rejected: false,
-                first: false,
-                ..Controller::default()
-            }
-        );
+        // the predictive history is untouched; the prediction sees the last step
+        let d = Controller::default();
+        assert_eq!((c.h_acc, c.err_acc), (d.h_acc, d.err_acc));
+        assert!(!c.rejected && !c.first);
+        assert_eq!((c.h_raw, c.err_raw), (1e-5, 0.5));
+    }
+
+    #[test]
+    fn the_predicted_error_scales_with_the_fourth_power_of_the_step() {
+        let mut c = Controller::default();
+        assert_eq!(c.predicted_error(1.0), f64::INFINITY, "no history");
+        let _ = c.accept(1e-3, 1e-4);
+        let e = c.predicted_error(2e-3);
+        assert!((e - 16e-4).abs() < 1e-15, "{e}");
+        let _ = c.reject(1e-3, 2.0);
+        assert_eq!(c.predicted_error(1e-4), f64::INFINITY, "after a rejection");
+        c.reset();
+        assert_eq!(c.predicted_error(1e-9), f64::INFINITY, "after a restart");
     }
 
     #[test]

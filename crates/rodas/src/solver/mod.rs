@@ -17,6 +17,7 @@ use serde::{Deserialize, Serialize};
 
 mod controller;
 mod inverse;
+pub mod levers;
 mod rodas;
 pub mod tableau;
 pub use rodas::Rodas4;

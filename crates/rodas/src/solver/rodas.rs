@@ -18,6 +18,26 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 use std::ops::ControlFlow;
 
+/// A step may end past the target of [`Rodas4::advance_past`] (to be read there by
+/// interpolation) only when its error norm is at most this, predicted before the
+/// step and checked after it; otherwise the step is shortened to land on the
+/// target. The dense output is of 3rd order like the embedded solution whose error
+/// the norm measures, so its error is about `INTERP_ERR` of the tolerance, far below
+/// the error of the 4th-order solution that a landing step would give.
+const INTERP_ERR: f64 = 0.01;
+
+/// [`INTERP_ERR`], or the bench-only alternatives of [`super::levers`].
+#[inline(always)]
+fn interp_err() -> f64 {
+    if super::levers::off(super::levers::EXP_A) {
+        0.1
+    } else if super::levers::off(super::levers::EXP_B) {
+        0.001
+    } else {
+        INTERP_ERR
+    }
+}
+
 /// Landing steps below this [s] are taken by explicit Euler (`1/(gamma h)` would
 /// overflow near the subnormal range).
 const TINY_STEP: f64 = 1e-300;
@@ -238,6 +258,54 @@ impl<const N: usize> Rodas4<N> {
         &mut self,
         sys: &S,
         t_end: f64,
+        on_step: F,
+    ) -> Result<bool, SolverError>
+    where
+        S: OdeSystem<N>,
+        F: FnMut(f64, &SVector<f64, N>) -> ControlFlow<()>,
+    {
+        self.drive(sys, t_end, false, on_step)
+    }
+
+    /// Integrate with steps of their natural size until one ends at or after
+    /// `t_end` (none is shortened to land on it): afterwards `t() >= t_end` and the
+    /// dense output of the last step covers `t_end` (read it there with
+    /// [`Rodas4::dense_output`]). For a right-hand side that stays the same after
+    /// `t_end` (inputs held), a communication point is then one interpolation, and
+    /// the step size is the error control's own. No heap allocation.
+    #[inline]
+    pub fn advance_past<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        t_end: f64,
+    ) -> Result<(), SolverError> {
+        self.drive(sys, t_end, true, |_, _| ControlFlow::Continue(()))
+            .map(|_| ())
+    }
+
+    /// [`Rodas4::advance_past`] where `on_step` may stop after an accepted step
+    /// (`ControlFlow::Break`); returns whether `t() >= t_end`. A later call towards
+    /// `t_end` continues with exactly the steps one call would have taken.
+    pub fn advance_past_until<S, F>(
+        &mut self,
+        sys: &S,
+        t_end: f64,
+        on_step: F,
+    ) -> Result<bool, SolverError>
+    where
+        S: OdeSystem<N>,
+        F: FnMut(f64, &SVector<f64, N>) -> ControlFlow<()>,
+    {
+        self.drive(sys, t_end, true, on_step)
+    }
+
+    /// The step loop: towards `t_end`, the last step shortened to land on it
+    /// (`past = false`) or not (`past = true`, it may end after `t_end`).
+    fn drive<S, F>(
+        &mut self,
+        sys: &S,
+        t_end: f64,
+        past: bool,
         mut on_step: F,
     ) -> Result<bool, SolverError>
     where
@@ -264,6 +332,8 @@ impl<const N: usize> Rodas4<N> {
         let mut have_lin = false;
         let mut h = self.h.unwrap_or(f64::INFINITY);
         let mut failure = Failure::ErrorTest;
+        // `past` mode: a step past `t_end` failed the interpolation test, land instead
+        let mut must_land = false;
         loop {
             if !have_lin {
                 let (f0, jac, ft) = sys.rhs_and_jacobian(self.t, &self.y);
@@ -285,8 +355,16 @@ impl<const N: usize> Rodas4<N> {
             h = h.min(h_max);
 
             let remaining = t_end - self.t;
-            let last = 1.01 * h >= remaining;
-            let h_step = if last { remaining } else { h };
+            let beyond = past
+                && !must_land
+                && h >= remaining
+                && self.ctrl.predicted_error(h) <= interp_err();
+            let (last, h_step) = if beyond {
+                (true, h)
+            } else {
+                let last = 1.01 * h >= remaining;
+                (last, if last { remaining } else { h })
+            };
             if !last && (h < h_min || self.t + h == self.t) {
                 let (t, h) = (self.t, h);
                 return Err(self.fail(match failure {
@@ -317,7 +395,9 @@ impl<const N: usize> Rodas4<N> {
                     err: 0.0,
                     k: [[0.0; N]; 5],
                 };
-                self.commit(t_end, h_step, &euler);
+                let (t0, y0) = (self.t, self.y);
+                self.commit(t_end, &euler);
+                self.set_dense(t0, y0, h_step, &euler);
                 let _ = on_step(self.t, &self.y);
                 return Ok(true);
             }
@@ -335,6 +415,12 @@ impl<const N: usize> Rodas4<N> {
                 h = self.ctrl.reject_hard(h_step);
                 continue;
             }
+            if beyond && trial.err > interp_err() {
+                // a valid step, but its interpolation would not be: land instead
+                self.stats.rejected += 1;
+                must_land = true;
+                continue;
+            }
             if trial.err > 1.0 {
                 self.stats.rejected += 1;
                 failure = Failure::ErrorTest;
@@ -348,18 +434,27 @@ impl<const N: usize> Rodas4<N> {
             } else {
                 self.ctrl.accept(h_step, trial.err)
             };
-            let t_new = if last { t_end } else { self.t + h_step };
-            self.commit(t_new, h_step, &trial);
+            let t_new = if beyond {
+                self.t + h_step
+            } else if last {
+                t_end
+            } else {
+                self.t + h_step
+            };
+            let (t0, y0) = (self.t, self.y);
+            self.commit(t_new, &trial);
             have_lin = false;
             h = h_new.min(h_max);
             self.h = Some(h);
             failure = Failure::ErrorTest;
-            let flow = on_step(self.t, &self.y);
-            if last {
-                return Ok(true);
+            if super::levers::off(super::levers::LAZY_DENSE) {
+                self.set_dense(t0, y0, h_step, &trial);
             }
-            if flow.is_break() {
-                return Ok(false);
+            let flow = on_step(self.t, &self.y);
+            if last || flow.is_break() {
+                // the only step whose dense output can be read (the last of the call)
+                self.set_dense(t0, y0, h_step, &trial);
+                return Ok(last);
             }
         }
     }
@@ -381,7 +476,9 @@ impl<const N: usize> Rodas4<N> {
         if !(trial.err.is_finite() && all_finite(&trial.y_new)) {
             return Err(SolverError::NonFinite { t: self.t });
         }
-        self.commit(self.t + h, h, &trial);
+        let (t0, y0) = (self.t, self.y);
+        self.commit(self.t + h, &trial);
+        self.set_dense(t0, y0, h, &trial);
         Ok(trial.err)
     }
 
@@ -415,26 +512,33 @@ impl<const N: usize> Rodas4<N> {
         e
     }
 
-    /// Accept `trial` as the step from `self.t` to `t_new`.
+    /// Accept `trial` as the step from `self.t` to `t_new`. The dense output is
+    /// left empty: only the last step of a call computes it ([`Self::set_dense`]),
+    /// the others' would be overwritten unread.
     #[inline]
-    fn commit(&mut self, t_new: f64, h: f64, trial: &Trial<N>) {
+    fn commit(&mut self, t_new: f64, trial: &Trial<N>) {
+        self.dense = None;
+        self.t = t_new;
+        self.y = SVector::from(trial.y_new);
+        self.stats.steps += 1;
+    }
+
+    /// The dense output of the step of size `h` from `(t0, y0)` just committed.
+    #[inline]
+    fn set_dense(&mut self, t0: f64, y0: SVector<f64, N>, h: f64, trial: &Trial<N>) {
         let [k1, k2, k3, k4, k5] = &trial.k;
         let ks = [k1, k2, k3, k4, k5];
         let q3 = SVector::from(lin([DD21, DD22, DD23, DD24, DD25], ks));
         let q4 = SVector::from(lin([DD31, DD32, DD33, DD34, DD35], ks));
-        let y1 = SVector::from(trial.y_new);
         self.dense = Some(Dense {
-            t0: self.t,
-            t1: t_new,
+            t0,
+            t1: self.t,
             h,
-            y0: self.y,
-            y1,
+            y0,
+            y1: self.y,
             q3,
             q4,
         });
-        self.t = t_new;
-        self.y = y1;
-        self.stats.steps += 1;
     }
 
     /// A Rodas4 step of size `h` from `(self.t, self.y)`; `None` if `W` is singular.
