@@ -199,18 +199,25 @@ impl ValveSim {
         Ok(())
     }
 
-    /// The integrator is where the valve is, `(t, x)` (not ahead of it), and its
-    /// dense output (if ahead) covers `t`: false only for a crafted FMU state.
+    /// The integrator is at the communication point `(t, x)`, or ahead of it with
+    /// a dense output that covers `t` and gives `x` there, all finite: false only for
+    /// a crafted FMU state.
     #[must_use]
     pub fn is_consistent(&self) -> bool {
-        let ts = self.solver.t();
-        let finite = self.t.is_finite() && self.x.iter().all(|v| v.is_finite());
-        let covered = ts == self.t
-            || self
-                .solver
-                .last_step()
-                .is_some_and(|(t0, t1)| t0 <= self.t && self.t < t1);
-        finite && covered
+        let (ts, ys) = (self.solver.t(), self.solver.y());
+        let finite = self.t.is_finite()
+            && self.x.iter().all(|v| v.is_finite())
+            && ys.iter().all(|v| v.is_finite());
+        let at = if ts == self.t {
+            *ys == self.x
+        } else {
+            ts > self.t
+                && self
+                    .solver
+                    .dense_output(self.t)
+                    .is_some_and(|x| x == self.x)
+        };
+        finite && at
     }
 
     /// Bring the integrator back to the communication point `(t, x)` when it is

@@ -11,16 +11,31 @@ pub const LAZY_DENSE: u32 = 2;
 pub const EXP_A: u32 = 4;
 pub const EXP_B: u32 = 8;
 
+/// Not yet read from the environment.
 #[cfg(feature = "levers")]
-static OFF: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+const UNSET: u32 = u32::MAX;
 
-/// Whether the speed-up `bit` is switched off.
+#[cfg(feature = "levers")]
+static OFF: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(UNSET);
+
+/// Whether the speed-up `bit` is switched off: by [`set_off`], or else by the
+/// environment variable `RODAS_LEVERS_OFF` (a decimal mask, read once; so that a
+/// benchmark can switch them in a loaded FMU binary).
 #[inline(always)]
 #[must_use]
 pub fn off(bit: u32) -> bool {
     #[cfg(feature = "levers")]
     {
-        OFF.load(std::sync::atomic::Ordering::Relaxed) & bit != 0
+        use std::sync::atomic::Ordering::Relaxed;
+        let mut m = OFF.load(Relaxed);
+        if m == UNSET {
+            m = std::env::var("RODAS_LEVERS_OFF")
+                .ok()
+                .and_then(|s| s.parse().ok())
+                .unwrap_or(0);
+            OFF.store(m, Relaxed);
+        }
+        m & bit != 0
     }
     #[cfg(not(feature = "levers"))]
     {

@@ -38,6 +38,9 @@ impl Valve {
                 if !sim.t().is_finite() || sim.state().iter().any(|x| !x.is_finite()) {
                     return bad("time or state not finite");
                 }
+                if !sim.is_consistent() {
+                    return bad("the integrator is not at the communication point");
+                }
                 if sim.inputs().validate().is_err() || !finite(&sim.input_slopes()) {
                     return bad("invalid inputs of the simulation");
                 }
