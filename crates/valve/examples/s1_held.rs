@@ -112,9 +112,7 @@ fn main() {
     let variants: Vec<(&str, u32)> = if cfg!(feature = "levers") {
         vec![
             ("baseline (all off)", past | lazy),
-            ("step past, eps 0.01", lazy),
-            ("step past, eps 0.1", lazy | levers::EXP_A),
-            ("step past, eps 0.001", lazy | levers::EXP_B),
+            ("step past", lazy),
             ("lazy dense output", past),
             ("all on", 0),
         ]

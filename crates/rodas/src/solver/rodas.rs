@@ -21,22 +21,11 @@ use std::ops::ControlFlow;
 /// A step may end past the target of [`Rodas4::advance_past`] (to be read there by
 /// interpolation) only when its error norm is at most this, predicted before the
 /// step and checked after it; otherwise the step is shortened to land on the
-/// target. The dense output is of 3rd order like the embedded solution whose error
+/// target. In effect the steps go past only where the error control grows them by
+/// its largest factor (a settled valve). The dense output is of 3rd order like the embedded solution whose error
 /// the norm measures, so its error is about `INTERP_ERR` of the tolerance, far below
 /// the error of the 4th-order solution that a landing step would give.
 const INTERP_ERR: f64 = 0.01;
-
-/// [`INTERP_ERR`], or the bench-only alternatives of [`super::levers`].
-#[inline(always)]
-fn interp_err() -> f64 {
-    if super::levers::off(super::levers::EXP_A) {
-        0.1
-    } else if super::levers::off(super::levers::EXP_B) {
-        0.001
-    } else {
-        INTERP_ERR
-    }
-}
 
 /// Landing steps below this [s] are taken by explicit Euler (`1/(gamma h)` would
 /// overflow near the subnormal range).
@@ -355,10 +344,9 @@ impl<const N: usize> Rodas4<N> {
             h = h.min(h_max);
 
             let remaining = t_end - self.t;
-            let beyond = past
-                && !must_land
-                && h >= remaining
-                && self.ctrl.predicted_error(h) <= interp_err();
+            // past `t_end` with the natural step, if its interpolation will be accurate
+            let beyond =
+                past && !must_land && h >= remaining && self.ctrl.predicted_error(h) <= INTERP_ERR;
             let (last, h_step) = if beyond {
                 (true, h)
             } else {
@@ -415,7 +403,7 @@ impl<const N: usize> Rodas4<N> {
                 h = self.ctrl.reject_hard(h_step);
                 continue;
             }
-            if beyond && trial.err > interp_err() {
+            if beyond && trial.err > INTERP_ERR {
                 // a valid step, but its interpolation would not be: land instead
                 self.stats.rejected += 1;
                 must_land = true;

@@ -4,5 +4,6 @@
 mod accuracy;
 mod alloc;
 mod api;
+mod past;
 mod perf;
 mod problems;
