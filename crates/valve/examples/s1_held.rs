@@ -1,7 +1,10 @@
 //! S1 with the inputs held over 1 ms communication steps (each change restarts the
 //! integrator), through the library as the FMU's fmi2DoStep drives it: timed, the
 //! solver's work counted, and scored against a tight Radau5 solution on the same held
-//! inputs. `cargo run --release -p valve --example s1_held [runs]`.
+//! inputs. `cargo run --release -p valve --example s1_held [runs]`; environment: `DT` the
+//! communication step (default 1e-3 s), `SCEN=s3` S3 instead of S1, `SET=first` the first
+//! parameter set, `REF_RTOL` the reference's tolerance. With `--features levers` each
+//! speed-up of the solver alone and all together, interleaved run by run.
 
 use differential_equations::prelude::*;
 use rodas::solver::levers;
@@ -9,11 +12,14 @@ use std::time::Instant;
 use valve::model::{self, idx, Inputs, Params, State};
 use valve::scenario::{self, InputMode, RunSpec};
 
-const DT: f64 = 1e-3;
-
-/// The held inputs of the interval starting at `t` (as a master without derivatives sets them).
+/// The held inputs of the interval starting at `t` (as a master without derivatives sets
+/// them): S1, or S3 (its steps) with `SCEN=s3` in the environment.
 fn held(t: f64) -> Inputs {
-    scenario::s1_inputs(t)
+    if std::env::var("SCEN").is_ok_and(|s| s == "s3") {
+        scenario::s3_inputs(t)
+    } else {
+        scenario::s1_inputs(t)
+    }
 }
 
 struct HeldOde {
@@ -38,12 +44,12 @@ impl ODE<f64, [f64; 7]> for HeldOde {
 
 /// Radau5 at rtol `REF_RTOL` (env, default 1e-8) with fixed tight absolute tolerances,
 /// one solve per communication step (its end point exact, no interpolation).
-fn reference(params: Params, n: usize) -> Vec<[f64; 7]> {
+fn reference(params: Params, n: usize, dt: f64) -> Vec<[f64; 7]> {
     let atol = [1e-5, 1e-5, 1e-5, 1e-14, 1e-12, 1e-14, 1e-12];
     let mut y: [f64; 7] = model::rest_state(&held(0.0)).into();
     let mut out = vec![y];
     for k in 0..n {
-        let (t0, t1) = (k as f64 * DT, (k + 1) as f64 * DT);
+        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
         let ode = HeldOde {
             params,
             u: held(t0),
@@ -83,16 +89,23 @@ fn main() {
         .nth(1)
         .map(|s| s.parse().expect("runs"))
         .unwrap_or(7);
-    let params = Params::default();
+    // the default valve, or the first parameter set with `SET=first`
+    let params = if std::env::var("SET").is_ok_and(|s| s == "first") {
+        Params::new(valve::model::FIRST_SET).expect("first set")
+    } else {
+        Params::default()
+    };
+    // communication step [s]: `DT` (env), default 1 ms
+    let dt = std::env::var("DT").map_or(1e-3, |s| s.parse().expect("DT"));
     let spec = RunSpec {
-        dt: DT,
+        dt,
         t_end: scenario::S1_END,
         mode: InputMode::Hold,
         rtol: 1e-6,
     };
     let n = scenario::n_steps(&spec);
     let t0 = Instant::now();
-    let r = reference(params, n);
+    let r = reference(params, n, dt);
     println!(
         "reference: Radau5 rtol {:e}, {:.2} s",
         ref_rtol(),
@@ -100,12 +113,16 @@ fn main() {
     );
     // cross-check of the reference: our own integrator at its tightest tolerance
     let tight = RunSpec { rtol: 1e-9, ..spec };
-    let rt = scenario::simulate(&params, held, &tight).expect("S1 at 1e-9");
-    let d = max_diff(rt.samples.iter().map(|s| &s.x), &r);
-    println!(
-        "  Rodas4 rtol 1e-9 vs the reference: max |dP| {:.2e} bar, |dP1| {:.2e}, |dP2| {:.2e}, |dx| {:.2e} um, |dy| {:.2e} um",
-        d[idx::P] * 1e-5, d[idx::P1] * 1e-5, d[idx::P2] * 1e-5, d[idx::X] * 1e6, d[idx::Y] * 1e6
-    );
+    match scenario::simulate(&params, held, &tight) {
+        Ok(rt) => {
+            let d = max_diff(rt.samples.iter().map(|s| &s.x), &r);
+            println!(
+                "  Rodas4 rtol 1e-9 vs the reference: max |dP| {:.2e} bar, |dP1| {:.2e}, |dP2| {:.2e}, |dx| {:.2e} um, |dy| {:.2e} um",
+                d[idx::P] * 1e-5, d[idx::P1] * 1e-5, d[idx::P2] * 1e-5, d[idx::X] * 1e6, d[idx::Y] * 1e6
+            );
+        }
+        Err(e) => println!("  Rodas4 rtol 1e-9 (cross-check of the reference) failed: {e}"),
+    }
     // Each speed-up alone and all together, interleaved run by run (with
     // `--features levers`; without it only the shipped code).
     let (past, lazy) = (levers::STEP_PAST, levers::LAZY_DENSE);
@@ -113,6 +130,7 @@ fn main() {
         vec![
             ("baseline (all off)", past | lazy),
             ("step past", lazy),
+            ("step past, natural h only", lazy | levers::EXP_A),
             ("lazy dense output", past),
             ("all on", 0),
         ]
@@ -146,7 +164,7 @@ fn main() {
         let s = tr.stats;
         println!(
             "{name:<24} {:7.3} ms (best of {runs}); {} steps, {} rejected, {} rhs, {} jac; \
-             max |dP| {:.2e} bar, |dP1| {:.2e}, |dP2| {:.2e}, |dx| {:.2e} um, |dy| {:.2e} um; P(1.5) {:.6} bar",
+             max |dP| {:.3e} bar, |dP1| {:.3e}, |dP2| {:.3e}, |dx| {:.3e} um, |dy| {:.3e} um; P(1.5) {:.6} bar",
             best[i] * 1e3,
             s.steps,
             s.rejected,

@@ -118,6 +118,23 @@ impl Controller {
         }
     }
 
+    /// The largest step predicted (as by [`Self::predicted_error`]) to have an
+    /// error norm of at most `err`: 0 without history or after a rejection.
+    #[inline]
+    #[must_use]
+    pub(crate) fn step_for_error(&self, err: f64) -> f64 {
+        if self.h_raw > 0.0 && !self.rejected {
+            let r = quartic_root(err / self.err_raw);
+            if r.is_nan() {
+                0.0
+            } else {
+                self.h_raw * r
+            }
+        } else {
+            0.0
+        }
+    }
+
     /// Step `h` failed the error test (`err > 1`): the step size to retry with.
     #[inline]
     #[must_use]

@@ -27,6 +27,12 @@ use std::ops::ControlFlow;
 /// the error of the 4th-order solution that a landing step would give.
 const INTERP_ERR: f64 = 0.01;
 
+/// A step past the target shorter than the natural one (shortened to the size whose
+/// predicted error is [`INTERP_ERR`]) is taken only when it reaches at least this
+/// many times the distance to the target: many targets per step, i.e. targets far
+/// denser than the solution's own time scale.
+const SPAN_SHORTENED: f64 = 10.0;
+
 /// Landing steps below this [s] are taken by explicit Euler (`1/(gamma h)` would
 /// overflow near the subnormal range).
 const TINY_STEP: f64 = 1e-300;
@@ -344,11 +350,25 @@ impl<const N: usize> Rodas4<N> {
             h = h.min(h_max);
 
             let remaining = t_end - self.t;
-            // past `t_end` with the natural step, if its interpolation will be accurate
-            let beyond =
-                past && !must_land && h >= remaining && self.ctrl.predicted_error(h) <= INTERP_ERR;
+            // past `t_end`: the natural step, shortened to keep the error of its
+            // interpolation small, but never shorter than the landing step
+            let h_past = if past && !must_land && h >= remaining {
+                let safe = self.ctrl.step_for_error(INTERP_ERR);
+                if safe >= h {
+                    h
+                } else if !super::levers::off(super::levers::EXP_A)
+                    && safe >= SPAN_SHORTENED * remaining
+                {
+                    safe
+                } else {
+                    0.0
+                }
+            } else {
+                0.0
+            };
+            let beyond = h_past >= remaining;
             let (last, h_step) = if beyond {
-                (true, h)
+                (true, h_past)
             } else {
                 let last = 1.01 * h >= remaining;
                 (last, if last { remaining } else { h })

@@ -39,7 +39,7 @@ fn steps_cross_grid_points_and_read_them_accurately() {
     }
     println!("worst {worst:e}, {:?}", s.stats());
     assert!(worst < 1e-7, "{worst}");
-    assert!(s.stats().steps < 1500, "{:?}", s.stats());
+    assert!(s.stats().steps < 100, "{:?}", s.stats());
 }
 
 const OMEGA: f64 = 0.5;
