@@ -128,9 +128,9 @@ fn main() {
     let (past, lazy) = (levers::STEP_PAST, levers::LAZY_DENSE);
     let variants: Vec<(&str, u32)> = if cfg!(feature = "levers") {
         vec![
-            ("baseline (all off)", past | lazy),
+            ("baseline (all off)", past | lazy | levers::SHORTENED_PAST),
             ("step past", lazy),
-            ("step past, natural h only", lazy | levers::EXP_A),
+            ("step past, natural h only", lazy | levers::SHORTENED_PAST),
             ("lazy dense output", past),
             ("all on", 0),
         ]

@@ -30,7 +30,7 @@ pub(crate) struct Controller {
     /// Its error norm (at least [`ERR_FLOOR`]).
     err_acc: f64,
     /// The last accepted step, full or landing [s], and its error norm as it was
-    /// (no floor): for [`Controller::predicted_error`].
+    /// (no floor): for [`Controller::step_for_error`].
     h_raw: f64,
     err_raw: f64,
     /// The previous attempt was rejected.
@@ -104,22 +104,9 @@ impl Controller {
         h_new
     }
 
-    /// The error norm a step of `h` is expected to have, from the last accepted
-    /// step (`err ~ h^4` for the 3rd-order estimate); infinite without history
-    /// (after a restart) or after a rejection.
-    #[inline]
-    #[must_use]
-    pub(crate) fn predicted_error(&self, h: f64) -> f64 {
-        if self.h_raw > 0.0 && !self.rejected {
-            let r = h / self.h_raw;
-            self.err_raw * (r * r) * (r * r)
-        } else {
-            f64::INFINITY
-        }
-    }
-
-    /// The largest step predicted (as by [`Self::predicted_error`]) to have an
-    /// error norm of at most `err`: 0 without history or after a rejection.
+    /// The largest step predicted to have an error norm of at most `err`, from the
+    /// last accepted step, full or landing (`err ~ h^4` for the 3rd-order estimate):
+    /// 0 without history (after a restart) or after a rejection.
     #[inline]
     #[must_use]
     pub(crate) fn step_for_error(&self, err: f64) -> f64 {
@@ -187,16 +174,16 @@ mod tests {
     }
 
     #[test]
-    fn the_predicted_error_scales_with_the_fourth_power_of_the_step() {
+    fn the_step_for_an_error_scales_with_its_fourth_root() {
         let mut c = Controller::default();
-        assert_eq!(c.predicted_error(1.0), f64::INFINITY, "no history");
+        assert_eq!(c.step_for_error(0.01), 0.0, "no history");
         let _ = c.accept(1e-3, 1e-4);
-        let e = c.predicted_error(2e-3);
-        assert!((e - 16e-4).abs() < 1e-15, "{e}");
+        let h = c.step_for_error(16e-4);
+        assert!((h - 2e-3).abs() < 1e-15, "{h}");
         let _ = c.reject(1e-3, 2.0);
-        assert_eq!(c.predicted_error(1e-4), f64::INFINITY, "after a rejection");
+        assert_eq!(c.step_for_error(0.01), 0.0, "after a rejection");
         c.reset();
-        assert_eq!(c.predicted_error(1e-9), f64::INFINITY, "after a restart");
+        assert_eq!(c.step_for_error(0.01), 0.0, "after a restart");
     }
 
     #[test]

@@ -7,9 +7,9 @@
 pub const STEP_PAST: u32 = 1;
 /// The dense output is computed only for the last step of a call.
 pub const LAZY_DENSE: u32 = 2;
-/// Spare switches for experiments.
-pub const EXP_A: u32 = 4;
-pub const EXP_B: u32 = 8;
+/// A step past a dense grid of targets may be shortened to the size whose
+/// predicted error is small (else only the natural step goes past).
+pub const SHORTENED_PAST: u32 = 4;
 
 /// Not yet read from the environment.
 #[cfg(feature = "levers")]

@@ -8,7 +8,14 @@
 //! rejected step the linearisation at `(t, y)` is reused (only `W` is refactored).
 //!
 //! Dense output: the 3rd-order continuous extension of Rodas4 (Hairer's `rodas.f`,
-//! `CONTRO`), exact at both ends of the step.
+//! `CONTRO`), exact at both ends of the step; computed only for the last step of
+//! each call (the only one that can be read).
+//!
+//! Targets: [`Rodas4::advance_to`] shortens the last step to land on `t_end`;
+//! [`Rodas4::advance_past`] may end the last step past it, for the caller to read
+//! `t_end` from the dense output, when that step's error is small (see
+//! [`INTERP_ERR`]): a grid of targets finer than the solution needs then costs no
+//! steps of its own.
 
 use super::controller::Controller;
 use super::inverse::{Inverse, PlanOf};
@@ -20,11 +27,15 @@ use std::ops::ControlFlow;
 
 /// A step may end past the target of [`Rodas4::advance_past`] (to be read there by
 /// interpolation) only when its error norm is at most this, predicted before the
-/// step and checked after it; otherwise the step is shortened to land on the
-/// target. In effect the steps go past only where the error control grows them by
-/// its largest factor (a settled valve). The dense output is of 3rd order like the embedded solution whose error
-/// the norm measures, so its error is about `INTERP_ERR` of the tolerance, far below
-/// the error of the 4th-order solution that a landing step would give.
+/// step (`Controller::step_for_error`) and checked after it (a step that
+/// fails the check is thrown away and the step lands instead). Why so small: the
+/// dense output is of 3rd order, like the embedded solution whose error the norm
+/// measures, while a landing step's end point is the 4th-order solution, far more
+/// accurate than the norm says; a hundredth of the tolerance keeps the interpolated
+/// points as accurate as landed ones (S1 and S3 held on 1 ms and 1e-5 s grids: the
+/// same errors against Radau5 to 3 digits, `cargo run --release -p valve --features
+/// levers --example s1_held`). In effect the natural step goes past where the
+/// error control grows the step by its largest factor (a settled valve).
 const INTERP_ERR: f64 = 0.01;
 
 /// A step past the target shorter than the natural one (shortened to the size whose
@@ -356,7 +367,7 @@ impl<const N: usize> Rodas4<N> {
                 let safe = self.ctrl.step_for_error(INTERP_ERR);
                 if safe >= h {
                     h
-                } else if !super::levers::off(super::levers::EXP_A)
+                } else if !super::levers::off(super::levers::SHORTENED_PAST)
                     && safe >= SPAN_SHORTENED * remaining
                 {
                     safe
@@ -490,7 +501,8 @@ impl<const N: usize> Rodas4<N> {
         Ok(trial.err)
     }
 
-    /// Dense output inside the last accepted step: `y(t)` for `t` in `[t_prev, t]`,
+    /// Dense output inside the last step of the last `advance_*` call (or of
+    /// `step_fixed`): `y(t)` for `t` in `[t_prev, t]`,
     /// `None` outside it or when there is no last step. 3rd order; equal to the
     /// step's end values at its ends.
     #[must_use]
@@ -507,7 +519,8 @@ impl<const N: usize> Rodas4<N> {
         Some(d.y0 * s1 + (d.y1 + (d.q3 + d.q4 * s) * s1) * s)
     }
 
-    /// The interval `[t_prev, t]` of the last accepted step, if any.
+    /// The interval `[t_prev, t]` of the step whose dense output is kept (the last
+    /// step of the last call), if any (none after a failed call).
     #[must_use]
     pub fn last_step(&self) -> Option<(f64, f64)> {
         self.dense.as_ref().map(|d| (d.t0, d.t1))

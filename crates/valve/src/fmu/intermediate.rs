@@ -6,11 +6,12 @@
 //!   (get).
 //! - The step is the integrator's own sequence of steps ([`ValveSim::step_towards`]),
 //!   one at a time: after each the model hands itself to the hook, at the time
-//!   of that step; when nothing is set the steps are those of one plain
-//!   `do_step`, bit for bit. Inputs set by the hook are continuous changes
+//!   of that step, and at `t + h` last (read from the dense output when the
+//!   integrator's step went past it; then possibly without a step of its own);
+//!   when nothing is set the steps are those of one plain `do_step`, bit for bit. Inputs set by the hook are continuous changes
 //!   (no integrator restart) held from that time on.
 //! - Early return: at the step the request came at when its time is not
-//!   later, else the integrator lands exactly on the requested time.
+//!   later, else the valve is put exactly at the requested time.
 
 use super::md;
 use super::valve::{Run, Valve};
