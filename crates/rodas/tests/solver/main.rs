@@ -4,6 +4,7 @@
 mod accuracy;
 mod alloc;
 mod api;
+mod past;
 mod perf;
 mod problems;
 mod tanh_ulp;
