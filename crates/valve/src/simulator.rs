@@ -349,10 +349,41 @@ impl ValveSim {
 
     /// Integrate to `t_end`: the integrator steps until it reaches or passes it,
     /// the state at `t_end` is its dense output there (or the step's end). On
-    /// error the valve stays at the last accepted step (`t()` tells where).
+    /// error the valve stays at the last accepted step (`t()` tells where). One
+    /// call is one drive of the integrator, so its step limit bounds the whole call
+    /// (a loop of [`Self::step_towards`] would get a fresh limit every step).
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
-        while !self.step_towards(t_end)? {}
-        Ok(())
+        if !(t_end.is_finite() && t_end >= self.t) {
+            return Err(SolverError::InvalidTarget { t: self.t, t_end });
+        }
+        if t_end == self.t {
+            return Ok(());
+        }
+        let exact = levers::off(levers::STEP_PAST);
+        if exact {
+            self.rewind();
+        }
+        let ode = ValveOde {
+            params: &self.params,
+            ramp: self.ramp,
+        };
+        let r = if exact {
+            self.solver.advance_to(&ode, t_end)
+        } else if self.solver.t() >= t_end {
+            Ok(()) // inside the integrator's last step already
+        } else {
+            self.solver.advance_past(&ode, t_end)
+        };
+        match r {
+            Ok(()) => {
+                self.land(t_end);
+                Ok(())
+            }
+            Err(e) => {
+                self.catch_up();
+                Err(e)
+            }
+        }
     }
 
     /// Integrate to exactly `t_end`, the last step shortened to land on it,
