@@ -7,6 +7,7 @@ mod flow;
 mod geometry;
 mod jacobian;
 mod params;
+mod state;
 mod steady;
 mod stops;
 mod terms_continuity;
