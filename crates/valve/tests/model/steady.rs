@@ -135,3 +135,36 @@ fn failure_is_an_error_with_a_message() {
     let e = steady_init(&p, &u, &State::repeat(f64::NAN)).unwrap_err();
     assert!(e.to_string().contains("not finite"), "{e}");
 }
+
+#[test]
+fn scaled_residual_is_the_max_of_the_weighted_derivatives() {
+    // steady::scaled_residual's documented weights: each cavity's flow imbalance V f / B over
+    // |Qp| + 1e-5 m3/s, each velocity over 1e-3 m/s, each net force m a over the force of
+    // 1e7 Pa on As (piston) or aP0 (poppet)
+    let p = Params::default();
+    let u = Inputs {
+        av: 1e-5,
+        Qp: 4e-4,
+        Pt: 1e5,
+    };
+    for x in [
+        rest_state(&u),
+        State::from([1.1e7, 1.05e7, 1.0e7, 1e-4, 2e-3, 2e-5, -1e-3]),
+    ] {
+        let f = derivatives(&p, &x, &u);
+        let qs = u.Qp.abs() + 1e-5;
+        let w = [
+            p.V / p.B / qs,
+            p.V1 / p.B / qs,
+            p.V2 / p.B / qs,
+            1e3,
+            p.ms / (p.As() * 1e7),
+            1e3,
+            p.my / (p.aP0() * 1e7),
+        ];
+        let want = (0..7).map(|i| (w[i] * f[i]).abs()).fold(0.0, f64::max);
+        let got = scaled_residual(&p, &u, &x);
+        assert!(want > 1e-3, "a state far from equilibrium: {want}");
+        assert!((got / want - 1.0).abs() < 1e-12, "{got} vs {want}");
+    }
+}
