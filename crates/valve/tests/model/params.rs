@@ -241,3 +241,34 @@ fn serde_round_trip_validates() {
     let bytes = postcard::to_stdvec(&v).unwrap();
     assert!(postcard::from_bytes::<Params>(&bytes).is_err());
 }
+
+#[test]
+fn the_rules_between_parameters_sit_at_their_limits() {
+    // docs/model.md sections 4-5: xmax < dm / sin(2 alpha), ymax sin(beta) cos(beta) < dp/2,
+    // V1 > As xmax; at angles where sin(2 alpha) != 1 and sin(beta) cos(beta) != 1/2
+    let (alpha, beta, dm, dp, Ds) = (0.6f64, 0.45f64, 18e-3, 4e-3, 25.5e-3);
+    let base = [
+        ("alpha", alpha),
+        ("beta", beta),
+        ("V1", 1e-4),
+        ("xmax", 2.5e-3),
+    ];
+    let with = |extra: (&str, f64)| {
+        let mut named = base.to_vec();
+        named.push(extra);
+        Params::from_named(&named)
+    };
+    let xlim = dm / (2.0 * alpha).sin();
+    let ylim = dp / 2.0 / (beta.sin() * beta.cos());
+    for (name, limit) in [("xmax", xlim), ("ymax", ylim)] {
+        assert!(
+            with((name, limit * (1.0 - 1e-9))).is_ok(),
+            "{name} below {limit}"
+        );
+        let e = with((name, limit * (1.0 + 1e-9))).unwrap_err();
+        assert_eq!(e.name, name, "{name} above {limit}: {e}");
+    }
+    let vlim = std::f64::consts::PI * Ds * Ds / 4.0 * 2.5e-3;
+    assert!(with(("V1", vlim * (1.0 + 1e-9))).is_ok());
+    assert_eq!(with(("V1", vlim * (1.0 - 1e-9))).unwrap_err().name, "V1");
+}
