@@ -110,6 +110,9 @@ impl Comparison {
     }
 }
 
+/// The CS side is timed over this many times the runs of a CVODE configuration.
+const CS_RUNS_FACTOR: usize = 20;
+
 /// What to run.
 pub struct Setup<'a> {
     pub cv: &'a Cvode,
@@ -159,7 +162,10 @@ pub fn compare(s: &Setup, sc: &Scenario) -> Result<Comparison, String> {
     crate::cs::run(s.api, sc, Some(CHECK_RTOL), &mut traj)
         .map_err(|e| format!("{}: CS at rtol {CHECK_RTOL:e}: {e}", sc.name))?;
     let ref_agreement = Errors::between(&traj, &reference);
-    let (cs_time, ()) = best(s.runs, || {
+    // A CS run takes 1-3 ms, a CVODE run 10-60: the same disturbance (another process's
+    // cache traffic, the CPU's clock) costs the short run a larger share, which best of 5
+    // did not filter (S1's CS measured 1.3 to 2.4 ms from run to run of the program; 1.3 alone).
+    let (cs_time, ()) = best(s.runs * CS_RUNS_FACTOR, || {
         crate::cs::run(s.api, sc, None, &mut traj).map(|t| (t, ()))
     })
     .map_err(|e| format!("{}: CS: {e}", sc.name))?;
