@@ -111,7 +111,7 @@ impl Comparison {
 }
 
 /// The CS side is timed over this many times the runs of a CVODE configuration.
-const CS_RUNS_FACTOR: usize = 20;
+pub const CS_RUNS_FACTOR: usize = 20;
 
 /// What to run.
 pub struct Setup<'a> {

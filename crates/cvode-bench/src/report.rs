@@ -24,10 +24,11 @@ fn count(c: &Comparison, f: impl Fn(&Counters) -> u64) -> String {
 pub fn table(c: &Comparison, runs: usize, clock: Clock) {
     let sc = &c.scenario;
     println!(
-        "\n{}: 0 to {} s, {} communication steps of 1 ms, inputs held; best of {runs}",
+        "\n{}: 0 to {} s, {} communication steps of 1 ms, inputs held; best of {runs} (CS: of {})",
         sc.name,
         sc.t_end,
-        sc.n_steps()
+        sc.n_steps(),
+        runs * crate::compare::CS_RUNS_FACTOR
     );
     println!(
         "  reference CVODE rtol {REF_RTOL:e} (FMU Jacobian); CS at rtol {CHECK_RTOL:e} differs from it by \
