@@ -11,8 +11,10 @@ const PADE_LIMIT: f64 = 0.55;
 /// Above this `|x|`, `tanh(x)` rounds to `+-1` (`1 - tanh(22) = 1.6e-19 < 2^-53`).
 const SATURATION: f64 = 22.0;
 
-/// Hyperbolic tangent, within 1 ulp of the correctly rounded value (tested against
-/// mpmath reference values and `f64::tanh`); odd, `+-1` beyond `|x| = 22`, NaN for NaN,
+/// Hyperbolic tangent, within 1 ulp of the correctly rounded value where the C
+/// library's `exp` is glibc's, 2 ulp under Wine's (`tests/solver/tanh_ulp.rs`: a dense
+/// sweep against a double-double reference; the unit tests below: mpmath values and
+/// `f64::tanh`); odd, `+-1` beyond `|x| = 22`, NaN for NaN,
 /// `-0` for `-0`.
 ///
 /// For `|x| < 0.55`, the [7/8] Pade approximant, i.e. the 8th convergent of

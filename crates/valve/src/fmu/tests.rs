@@ -586,7 +586,9 @@ fn steady_init_starts_at_the_equilibrium() {
         "dP/dt = {} Pa/s at the steady state",
         f[0]
     );
-    // docs/model.md 9: the default valve relieves 30 L/min at 109.26 bar.
+    // Regression pin (the project's own figure, docs/model.md 9: the default valve
+    // relieves 30 L/min at 109.26 bar), held to 1 %; the independent checks are the
+    // Python oracle's transients (tests/python/test_oracle_transients.py).
     assert!((P0 - 109.26e5).abs() < 0.01 * 109.26e5, "P = {P0}");
 }
 
