@@ -122,7 +122,8 @@ pub type ValueReference = u32;
 /// A model behind an FMI layer. Every method that changes the model must
 /// leave it unchanged when it returns an error (validate, then store): single
 /// calls are then atomic without a copy. The layer clones the model only to make
-/// a multi-value `set_*` call atomic (either every value is taken or none), so
+/// a multi-value `set_*` call atomic (either every value is taken or none), and
+/// not even then where [`FmiModel::precheck_reals`] vouches for the values; so
 /// `Clone` should not allocate. Serde for fmi2SerializeFMUstate.
 pub trait FmiModel: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// The `guid` of modelDescription.xml, checked by fmi2Instantiate.
@@ -147,6 +148,20 @@ pub trait FmiModel: Clone + Serialize + DeserializeOwned + Send + 'static {
 
     fn get_real(&self, vr: ValueReference) -> Result<f64, ModelError>;
     fn set_real(&mut self, vr: ValueReference, value: f64, phase: Phase) -> Result<(), ModelError>;
+    /// A multi-value set of Reals checked without changing the model, so that the
+    /// layer can spare the copy that makes the call atomic: `Some(Ok(()))` when
+    /// `set_real` of each value in turn is certain to succeed, `Some(Err((i, e)))`
+    /// with the error `set_real` of value `i` would return after the ones before it,
+    /// `None` when the model cannot tell without setting them (the layer then sets
+    /// them on a copy).
+    fn precheck_reals(
+        &self,
+        _vr: &[ValueReference],
+        _values: &[f64],
+        _phase: Phase,
+    ) -> Option<Result<(), (usize, ModelError)>> {
+        None
+    }
     fn get_integer(&self, vr: ValueReference) -> Result<i32, ModelError>;
     fn set_integer(
         &mut self,

@@ -18,15 +18,29 @@ impl<M: FmiModel> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
+    /// Set each value in turn; several at once atomically: on a copy of the model,
+    /// unless `precheck` (see [`FmiModel::precheck_reals`]) vouches for them.
     fn set_each<T: Copy>(
         &mut self,
         vr: &[ValueReference],
         values: &[T],
         set: impl Fn(&mut M, ValueReference, T, Phase) -> Result<(), ModelError>,
+        precheck: impl Fn(&M, &[ValueReference], &[T], Phase) -> Option<Result<(), (usize, ModelError)>>,
     ) -> CallResult {
         need_len("value", values.len(), vr.len())?;
         let ph = phase(self.state);
-        self.atomically_if(vr.len() > 1, |m| {
+        let mut several = vr.len() > 1;
+        if several {
+            match precheck(&self.model, vr, values, ph) {
+                Some(Ok(())) => several = false,
+                Some(Err((i, e))) => {
+                    let r = vr[i];
+                    return Err(Failure::model(e, true, format_args!("vr[{i}] = {r}: ")));
+                }
+                None => {}
+            }
+        }
+        self.atomically_if(several, |m| {
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
                 set(m, r, v, ph)
                     .map_err(|e| Failure::model(e, true, format_args!("vr[{i}] = {r}: ")))?;
@@ -77,21 +91,34 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vr: &[ValueReference], values: &[f64]) -> CallResult {
-        self.set_each(vr, values, M::set_real)
+        self.set_each(vr, values, M::set_real, M::precheck_reals)
     }
 
     pub fn set_integer(&mut self, vr: &[ValueReference], values: &[i32]) -> CallResult {
-        self.set_each(vr, values, M::set_integer)
+        self.set_each(vr, values, M::set_integer, no_precheck)
     }
 
     /// Any non-zero fmi2Boolean is true.
     pub fn set_boolean(&mut self, vr: &[ValueReference], values: &[fmi2Boolean]) -> CallResult {
-        self.set_each(vr, values, |m, r, v, ph| {
-            m.set_boolean(r, v != fmi2False, ph)
-        })
+        self.set_each(
+            vr,
+            values,
+            |m, r, v, ph| m.set_boolean(r, v != fmi2False, ph),
+            no_precheck,
+        )
     }
 
     pub fn set_string(&mut self, vr: &[ValueReference], values: &[&str]) -> CallResult {
-        self.set_each(vr, values, M::set_string)
+        self.set_each(vr, values, M::set_string, no_precheck)
     }
+}
+
+/// The precheck of the types whose multi-value sets always go through a copy.
+fn no_precheck<M, T>(
+    _: &M,
+    _: &[ValueReference],
+    _: &[T],
+    _: Phase,
+) -> Option<Result<(), (usize, ModelError)>> {
+    None
 }

@@ -69,11 +69,14 @@ impl<M: FmiModel> Instance<M> {
         Ok(fmi3Status::fmi3OK)
     }
 
+    /// Set each value in turn; several at once atomically: on a copy of the model,
+    /// unless `precheck` (see [`FmiModel::precheck_reals`]) vouches for them.
     fn set_each<T: Copy>(
         &mut self,
         vr: &[ValueReference],
         values: &[T],
         set: impl Fn(&mut M, ValueReference, T, Phase) -> Result<(), ModelError>,
+        precheck: impl Fn(&M, &[ValueReference], &[T], Phase) -> Option<Result<(), (usize, ModelError)>>,
     ) -> CallResult {
         need_len("values", values.len(), vr.len())?;
         for (i, &r) in vr.iter().enumerate() {
@@ -87,7 +90,18 @@ impl<M: FmiModel> Instance<M> {
             }
         }
         let ph = phase(self.state);
-        self.change_model(vr.len() > 1, |m| {
+        let mut several = vr.len() > 1;
+        if several {
+            match precheck(self.current_model(), vr, values, ph) {
+                Some(Ok(())) => several = false,
+                Some(Err((i, e))) => {
+                    let r = vr[i];
+                    return Err(Failure::model(e, false, format_args!("vr[{i}] = {r}: ")));
+                }
+                None => {}
+            }
+        }
+        self.change_model(several, |m| {
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
                 set(m, r, v, ph)
                     .map_err(|e| Failure::model(e, false, format_args!("vr[{i}] = {r}: ")))?;
@@ -109,7 +123,7 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_float64(&mut self, vr: &[ValueReference], values: &[f64]) -> CallResult {
-        self.set_each(vr, values, M::set_real)
+        self.set_each(vr, values, M::set_real, M::precheck_reals)
     }
 
     pub fn get_int32(&self, vr: &[ValueReference], out: &mut [i32]) -> CallResult {
@@ -117,7 +131,7 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_int32(&mut self, vr: &[ValueReference], values: &[i32]) -> CallResult {
-        self.set_each(vr, values, M::set_integer)
+        self.set_each(vr, values, M::set_integer, no_precheck)
     }
 
     pub fn get_boolean(&self, vr: &[ValueReference], out: &mut [fmi3Boolean]) -> CallResult {
@@ -126,7 +140,12 @@ impl<M: FmiModel> Instance<M> {
 
     /// Any non-zero byte is true.
     pub fn set_boolean(&mut self, vr: &[ValueReference], values: &[fmi3Boolean]) -> CallResult {
-        self.set_each(vr, values, |m, r, v, ph| m.set_boolean(r, v.is_true(), ph))
+        self.set_each(
+            vr,
+            values,
+            |m, r, v, ph| m.set_boolean(r, v.is_true(), ph),
+            no_precheck,
+        )
     }
 
     /// Writes pointers to NUL-terminated copies owned by the instance, valid
@@ -155,7 +174,7 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_string(&mut self, vr: &[ValueReference], values: &[&str]) -> CallResult {
-        self.set_each(vr, values, M::set_string)
+        self.set_each(vr, values, M::set_string, no_precheck)
     }
 
     /// A type without variables (Float32, the other integer types, Binary):
@@ -176,4 +195,14 @@ impl<M: FmiModel> Instance<M> {
     pub fn set_none(&mut self, ty: &str, vr: &[ValueReference], n_values: usize) -> CallResult {
         self.get_none(ty, vr, n_values)
     }
+}
+
+/// The precheck of the types whose multi-value sets always go through a copy.
+fn no_precheck<M, T>(
+    _: &M,
+    _: &[ValueReference],
+    _: &[T],
+    _: Phase,
+) -> Option<Result<(), (usize, ModelError)>> {
+    None
 }

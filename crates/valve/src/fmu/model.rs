@@ -110,6 +110,15 @@ impl FmiModel for Valve {
         self.set_real_value(vr, value, phase)
     }
 
+    fn precheck_reals(
+        &self,
+        vr: &[ValueReference],
+        values: &[f64],
+        _phase: Phase,
+    ) -> Option<Result<(), (usize, ModelError)>> {
+        self.precheck_inputs(vr, values)
+    }
+
     fn get_integer(&self, vr: ValueReference) -> Result<i32, ModelError> {
         lookup(vr, VarType::Integer).map(|_| 0)
     }

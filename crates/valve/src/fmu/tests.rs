@@ -633,3 +633,85 @@ fn a_restored_state_is_validated() {
     let e = bad.validate_restored().unwrap_err();
     assert!(e.message.contains("parameter"), "{}", e.message);
 }
+
+/// `precheck_reals` (the layer's way to spare the copy of a multi-value set)
+/// against what it stands for: `set_real` of each value in turn on a copy. When it
+/// vouches (`Some(Ok)`), every set succeeds; when it refuses value `i`, the sets
+/// before `i` succeed and value `i` fails with the same message; `None` is always
+/// allowed. Over inputs, parameters, outputs, unknown references, non-finite and
+/// out-of-range values, in every phase and both interfaces.
+#[test]
+fn precheck_reals_agrees_with_setting_each_value_in_turn() {
+    let vrs = [
+        md::VR_av,
+        md::VR_Qp,
+        md::VR_Pt,
+        md::VR_yo,
+        md::VR_P,
+        md::VR_cy,
+        u32::MAX,
+    ];
+    let values = [
+        0.0,
+        1e-5,
+        5e-4,
+        -1e-6,
+        -2e5,
+        1e6,
+        f64::NAN,
+        f64::INFINITY,
+        1e300,
+        -0.0,
+    ];
+    let mut me = Valve::new();
+    me.enter_model_exchange().unwrap();
+    me.setup_experiment(Some(1e-6), 0.0, None).unwrap();
+    me.enter_initialization().unwrap();
+    me.exit_initialization().unwrap();
+    let models = [
+        (instantiated(), Phase::Instantiated),
+        (running(), Phase::Running),
+        (me.clone(), Phase::ContinuousTime),
+        (me, Phase::Running),
+    ];
+    // a deterministic walk over sets of 2-4 values
+    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = |n: usize| {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % n as u64) as usize
+    };
+    let (mut vouched, mut refused) = (0, 0);
+    for (m, ph) in &models {
+        for _ in 0..2_000 {
+            let n = 2 + next(3);
+            let vr: Vec<u32> = (0..n).map(|_| vrs[next(vrs.len())]).collect();
+            let val: Vec<f64> = (0..n).map(|_| values[next(values.len())]).collect();
+            let mut copy = m.clone();
+            let seq: Vec<Result<(), String>> = vr
+                .iter()
+                .zip(&val)
+                .map(|(&r, &x)| copy.set_real(r, x, *ph).map_err(|e| e.message))
+                .collect();
+            match m.precheck_reals(&vr, &val, *ph) {
+                None => {}
+                Some(Ok(())) => {
+                    vouched += 1;
+                    assert!(seq.iter().all(Result::is_ok), "{vr:?} {val:?}: {seq:?}");
+                }
+                Some(Err((i, e))) => {
+                    refused += 1;
+                    let first_err = seq.iter().position(Result::is_err);
+                    assert_eq!(first_err, Some(i), "{vr:?} {val:?}: {seq:?}");
+                    assert_eq!(seq[i].as_ref().unwrap_err(), &e.message, "{vr:?} {val:?}");
+                }
+            }
+        }
+    }
+    // both answers were exercised, not only None
+    assert!(
+        vouched > 100 && refused > 100,
+        "{vouched} vouched, {refused} refused"
+    );
+}

@@ -100,6 +100,31 @@ impl Valve {
         }
     }
 
+    /// [`fmi_core::FmiModel::precheck_reals`] for a set of inputs only: each value in turn on
+    /// a copy of the inputs, with the checks of [`Self::set_input`] (the only way it
+    /// fails). Anything else (a parameter, an output, a non-finite value) is left to
+    /// the layer's copy of the model.
+    pub(super) fn precheck_inputs(
+        &self,
+        vr: &[ValueReference],
+        values: &[f64],
+    ) -> Option<Result<(), (usize, ModelError)>> {
+        let mut u = self.current_inputs();
+        for (k, (&r, &value)) in vr.iter().zip(values).enumerate() {
+            let Ok((_, Bound::Input(i))) = lookup(r, VarType::Real) else {
+                return None;
+            };
+            if !value.is_finite() {
+                return None;
+            }
+            u = with_input(u, i, value);
+            if let Err(e) = u.validate() {
+                return Some(Err((k, ModelError::error(e.to_string()))));
+            }
+        }
+        Some(Ok(()))
+    }
+
     /// fmi2GetBoolean.
     pub(super) fn boolean(&self, vr: ValueReference) -> Result<bool, ModelError> {
         match lookup(vr, VarType::Boolean)? {
