@@ -415,13 +415,26 @@ impl ValveSim {
     /// intermediate updates look at every internal step this way). On error the
     /// valve stays at the last accepted step.
     pub fn step_towards(&mut self, t_end: f64) -> Result<bool, SolverError> {
+        self.one_step_towards(t_end, levers::off(levers::STEP_PAST))
+    }
+
+    /// [`Self::step_towards`] with no step past `t_end`: the last step lands on it
+    /// (and an integrator that went past the valve's time is first rewound to it).
+    /// Calls of this until it returns true are exactly one [`Self::advance_to_with`]
+    /// to `t_end`, bit for bit. For the FMI 3.0 intermediate updates: inputs the
+    /// master sets inside a communication step must act from its start, so the
+    /// integration must not run ahead of the communication points.
+    pub fn step_towards_landing(&mut self, t_end: f64) -> Result<bool, SolverError> {
+        self.one_step_towards(t_end, true)
+    }
+
+    fn one_step_towards(&mut self, t_end: f64, exact: bool) -> Result<bool, SolverError> {
         if !(t_end.is_finite() && t_end >= self.t) {
             return Err(SolverError::InvalidTarget { t: self.t, t_end });
         }
         if t_end == self.t {
             return Ok(true);
         }
-        let exact = levers::off(levers::STEP_PAST);
         if exact {
             self.rewind();
         }

@@ -4,12 +4,15 @@
 //! - The intermediate variables (`intermediateUpdate="true"` in the FMI 3.0
 //!   description): the inputs `av`, `Qp`, `Pt` (get and set) and the outputs
 //!   (get).
-//! - The step is the integrator's own sequence of steps ([`ValveSim::step_towards`]),
-//!   one at a time: after each the model hands itself to the hook, at the time
-//!   of that step, and at `t + h` last (read from the dense output when the
-//!   integrator's step went past it; then possibly without a step of its own);
-//!   when nothing is set the steps are those of one plain `do_step`, bit for bit. Inputs set by the hook are continuous changes
-//!   (no integrator restart) held from that time on.
+//! - The step is the integrator's own sequence of steps
+//!   ([`ValveSim::step_towards_landing`]), one at a time: after each the model
+//!   hands itself to the hook, at the time of that step, and at `t + h` last.
+//!   Unlike a plain `do_step`, no step goes past `t + h`: inputs the master sets
+//!   inside the next communication step must act from its start, so the
+//!   integration never runs ahead of a communication point. When nothing is set
+//!   the steps are those of [`ValveSim::advance_to_with`] to `t + h` (landing on
+//!   it), bit for bit. Inputs set by the hook are continuous changes (no
+//!   integrator restart) held from that time on.
 //! - Early return: at the step the request came at when its time is not
 //!   later, else the valve is put exactly at the requested time.
 
@@ -37,7 +40,7 @@ fn attempts(sim: &ValveSim) -> u64 {
 
 impl Valve {
     /// The running simulation (an error before initialisation or in Model Exchange).
-    fn sim_mut(&mut self) -> Result<&mut ValveSim, ModelError> {
+    pub(super) fn sim_mut(&mut self) -> Result<&mut ValveSim, ModelError> {
         match &mut self.run {
             Run::CoSimulation(sim) => Ok(sim),
             _ => Err(ModelError::error("fmi3DoStep before initialisation")),
@@ -60,7 +63,7 @@ impl Valve {
         let (first, budget) = (attempts(sim), sim.max_steps());
         loop {
             let sim = self.sim_mut()?;
-            let reached = sim.step_towards(target).map_err(|e| {
+            let reached = sim.step_towards_landing(target).map_err(|e| {
                 ModelError::discard(format!("integration failed at t = {} s: {e}", sim.t()))
             })?;
             if attempts(sim) - first > budget {

@@ -170,10 +170,11 @@ fn s1_like(v: &mut Valve, t: f64) {
     v.set_real(md::VR_av, av, Phase::Running).unwrap();
 }
 
-/// A hook that changes nothing: the steps of `do_step`, bit for bit, and the
-/// hook sees every accepted step in order, the last one at t + h.
+/// A hook that changes nothing: the steps of an integration that lands on every
+/// communication point (`ValveSim::advance_to_with`), bit for bit, and the hook
+/// sees every accepted step in order, the last one at t + h.
 #[test]
-fn steps_with_a_passive_hook_are_plain_steps_bit_for_bit() {
+fn steps_with_a_passive_hook_are_landing_steps_bit_for_bit() {
     let mut a = running();
     let mut b = running();
     let mut calls = 0u64;
@@ -181,7 +182,10 @@ fn steps_with_a_passive_hook_are_plain_steps_bit_for_bit() {
         let t = k as f64 * 1e-3;
         s1_like(&mut a, t);
         s1_like(&mut b, t);
-        a.do_step(t, 1e-3).unwrap();
+        a.sim_mut()
+            .unwrap()
+            .advance_to_with(t + 1e-3, |_, _| {})
+            .unwrap();
         let mut last = t;
         let steps_before = b.sim().unwrap().stats().steps;
         b.do_step_with(t, 1e-3, &mut |m: &mut Valve| {
