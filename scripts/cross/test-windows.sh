@@ -181,7 +181,9 @@ stage_cargo() {
     export FMI3_HEADER_PROBE
     export CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER=wine
     cross_say "route: $(cross_route "$TRIPLE"), runner: wine, logger: $PILOT_VALVE_TEST_LOGGER"
-    cross_test_cargo "$TRIPLE" test --release --workspace
+    # cvode_bench is Linux only: it dlopens Debian's libsundials and the linux64 FMU binary
+    # (and its CPU clock is POSIX's clock_gettime)
+    cross_test_cargo "$TRIPLE" test --release --workspace --exclude cvode_bench
 }
 
 case "${1:-}" in
