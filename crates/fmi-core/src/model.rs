@@ -347,3 +347,31 @@ pub trait FmiModel: Clone + Serialize + DeserializeOwned + Send + 'static {
         Ok(())
     }
 }
+
+/// What a model's precheck of a multi-value set says (see
+/// [`FmiModel::precheck_reals`]): `Ok(true)` when the set must go through a copy
+/// of the model to be atomic, `Ok(false)` when it may be done in place (one value,
+/// or the precheck vouches), `Err((i, e))` when value `i` is refused.
+pub fn needs_copy(
+    n: usize,
+    precheck: impl FnOnce() -> Option<Result<(), (usize, ModelError)>>,
+) -> Result<bool, (usize, ModelError)> {
+    if n <= 1 {
+        return Ok(false);
+    }
+    match precheck() {
+        Some(Ok(())) => Ok(false),
+        Some(Err(refused)) => Err(refused),
+        None => Ok(true),
+    }
+}
+
+/// The precheck of the value types whose multi-value sets always go through a copy.
+pub fn no_precheck<M, T>(
+    _: &M,
+    _: &[ValueReference],
+    _: &[T],
+    _: Phase,
+) -> Option<Result<(), (usize, ModelError)>> {
+    None
+}

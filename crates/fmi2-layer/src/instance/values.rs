@@ -29,17 +29,11 @@ impl<M: FmiModel> Instance<M> {
     ) -> CallResult {
         need_len("value", values.len(), vr.len())?;
         let ph = phase(self.state);
-        let mut several = vr.len() > 1;
-        if several {
-            match precheck(&self.model, vr, values, ph) {
-                Some(Ok(())) => several = false,
-                Some(Err((i, e))) => {
-                    let r = vr[i];
-                    return Err(Failure::model(e, true, format_args!("vr[{i}] = {r}: ")));
-                }
-                None => {}
-            }
-        }
+        let several = fmi_core::needs_copy(vr.len(), || precheck(&self.model, vr, values, ph))
+            .map_err(|(i, e)| {
+                let r = vr[i];
+                Failure::model(e, true, format_args!("vr[{i}] = {r}: "))
+            })?;
         self.atomically_if(several, |m| {
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
                 set(m, r, v, ph)
@@ -95,7 +89,7 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_integer(&mut self, vr: &[ValueReference], values: &[i32]) -> CallResult {
-        self.set_each(vr, values, M::set_integer, no_precheck)
+        self.set_each(vr, values, M::set_integer, fmi_core::no_precheck)
     }
 
     /// Any non-zero fmi2Boolean is true.
@@ -104,21 +98,11 @@ impl<M: FmiModel> Instance<M> {
             vr,
             values,
             |m, r, v, ph| m.set_boolean(r, v != fmi2False, ph),
-            no_precheck,
+            fmi_core::no_precheck,
         )
     }
 
     pub fn set_string(&mut self, vr: &[ValueReference], values: &[&str]) -> CallResult {
-        self.set_each(vr, values, M::set_string, no_precheck)
+        self.set_each(vr, values, M::set_string, fmi_core::no_precheck)
     }
-}
-
-/// The precheck of the types whose multi-value sets always go through a copy.
-fn no_precheck<M, T>(
-    _: &M,
-    _: &[ValueReference],
-    _: &[T],
-    _: Phase,
-) -> Option<Result<(), (usize, ModelError)>> {
-    None
 }

@@ -90,17 +90,12 @@ impl<M: FmiModel> Instance<M> {
             }
         }
         let ph = phase(self.state);
-        let mut several = vr.len() > 1;
-        if several {
-            match precheck(self.current_model(), vr, values, ph) {
-                Some(Ok(())) => several = false,
-                Some(Err((i, e))) => {
+        let several =
+            fmi_core::needs_copy(vr.len(), || precheck(self.current_model(), vr, values, ph))
+                .map_err(|(i, e)| {
                     let r = vr[i];
-                    return Err(Failure::model(e, false, format_args!("vr[{i}] = {r}: ")));
-                }
-                None => {}
-            }
-        }
+                    Failure::model(e, false, format_args!("vr[{i}] = {r}: "))
+                })?;
         self.change_model(several, |m| {
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
                 set(m, r, v, ph)
@@ -131,7 +126,7 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_int32(&mut self, vr: &[ValueReference], values: &[i32]) -> CallResult {
-        self.set_each(vr, values, M::set_integer, no_precheck)
+        self.set_each(vr, values, M::set_integer, fmi_core::no_precheck)
     }
 
     pub fn get_boolean(&self, vr: &[ValueReference], out: &mut [fmi3Boolean]) -> CallResult {
@@ -144,7 +139,7 @@ impl<M: FmiModel> Instance<M> {
             vr,
             values,
             |m, r, v, ph| m.set_boolean(r, v.is_true(), ph),
-            no_precheck,
+            fmi_core::no_precheck,
         )
     }
 
@@ -174,7 +169,7 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_string(&mut self, vr: &[ValueReference], values: &[&str]) -> CallResult {
-        self.set_each(vr, values, M::set_string, no_precheck)
+        self.set_each(vr, values, M::set_string, fmi_core::no_precheck)
     }
 
     /// A type without variables (Float32, the other integer types, Binary):
@@ -195,14 +190,4 @@ impl<M: FmiModel> Instance<M> {
     pub fn set_none(&mut self, ty: &str, vr: &[ValueReference], n_values: usize) -> CallResult {
         self.get_none(ty, vr, n_values)
     }
-}
-
-/// The precheck of the types whose multi-value sets always go through a copy.
-fn no_precheck<M, T>(
-    _: &M,
-    _: &[ValueReference],
-    _: &[T],
-    _: Phase,
-) -> Option<Result<(), (usize, ModelError)>> {
-    None
 }
