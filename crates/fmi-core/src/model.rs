@@ -162,6 +162,14 @@ pub trait FmiModel: Clone + Serialize + DeserializeOwned + Send + 'static {
     ) -> Option<Result<(), (usize, ModelError)>> {
         None
     }
+    /// A warning that the last successful call left for the host (e.g. a value
+    /// accepted outside its rated range, the model leaving its validity): the
+    /// layer takes it after every call that succeeded, logs it with category
+    /// `logStatusWarning` and returns the standard's Warning status. The
+    /// model's state is what the call made of it either way.
+    fn take_warning(&mut self) -> Option<String> {
+        None
+    }
     fn get_integer(&self, vr: ValueReference) -> Result<i32, ModelError>;
     fn set_integer(
         &mut self,

@@ -303,7 +303,14 @@ impl<M: FmiModel> Instance<M> {
             f(self)
         }));
         match outcome {
-            Ok(Ok(status)) => status,
+            Ok(Ok(status)) => match self.model.take_warning() {
+                Some(w) => {
+                    self.log
+                        .report(fmi2Status::fmi2Warning, &format!("{}: {w}", call.name()));
+                    status.max(fmi2Status::fmi2Warning)
+                }
+                None => status,
+            },
             Ok(Err(fail)) => {
                 self.log
                     .report(fail.status, &format!("{}: {}", call.name(), fail.message));

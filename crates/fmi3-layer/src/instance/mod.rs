@@ -371,9 +371,27 @@ impl<M: FmiModel> Instance<M> {
             f(self)
         }));
         match outcome {
-            Ok(Ok(status)) => status,
+            Ok(Ok(status)) => self.warn_if_asked(call, status),
             Ok(Err(fail)) => self.report(call, &fail),
             Err(payload) => self.fatal(call, &*payload),
+        }
+    }
+
+    /// After a call that succeeded: a warning the model left (see
+    /// [`FmiModel::take_warning`]) is logged and makes the status fmi3Warning.
+    /// In Intermediate Update Mode the model is the stepped one's placeholder:
+    /// its warnings wait until the step returns.
+    fn warn_if_asked(&mut self, call: Call, status: fmi3Status) -> fmi3Status {
+        if self.view.is_some() {
+            return status;
+        }
+        match self.model.take_warning() {
+            Some(w) => {
+                self.log
+                    .report(fmi3Status::fmi3Warning, &format!("{}: {w}", call.name()));
+                status.max(fmi3Status::fmi3Warning)
+            }
+            None => status,
         }
     }
 
