@@ -390,9 +390,9 @@
       <Real declaredType="TranslationalSpringConstant" unit="N/m" start="46000" min="0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="yo" valueReference="225" causality="parameter" variability="tunable" initial="exact"
-      description="Pilot spring precompression, the set-pressure screw (2.7318 mm: the 100 bar setting ky yo / aP0), (19); tunable; must be >= 0">
-      <Real declaredType="Length" unit="m" displayUnit="mm" start="2.7318e-3" min="0"/>
+    <ScalarVariable name="yo" valueReference="225" causality="calculatedParameter" variability="tunable" initial="calculated"
+      description="Pilot spring precompression, (19): calculated from p_set and Q_set by the static equations (or yo_screw where set_by_screw); in [0, 20 mm]">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="0" max="0.02"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="ymax" valueReference="226" causality="parameter" variability="fixed" initial="exact"
@@ -502,6 +502,28 @@
       description="Time derivative of the state vy, motion (19)">
       <Real unit="m/s2" derivative="7"/>
     </ScalarVariable>
+    <!-- The set pressure (docs/model.md section 8): p_set and Q_set set yo; set_by_screw and
+         yo_screw set it directly. -->
+    <!-- index 65 -->
+    <ScalarVariable name="p_set" valueReference="239" causality="parameter" variability="tunable" initial="exact"
+      description="Set pressure: the static inlet pressure (gauge, Pt = 0) at which the valve passes Q_set on the rising branch; sets yo; tunable; in (0, 630 bar], above the rated 315 bar with a warning">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" start="1e7" min="0" max="63000000"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="Q_set" valueReference="240" causality="parameter" variability="tunable" initial="exact"
+      description="Reference flow of the set pressure p_set (1 L/min); tunable; in (0, 600 L/min]">
+      <Real declaredType="VolumeFlowRate" unit="m3/s" displayUnit="L/min" start="1.6666666666666667e-05" min="0" max="0.01"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="yo_screw" valueReference="241" causality="parameter" variability="tunable" initial="exact"
+      description="Pilot spring precompression where set_by_screw is true (then yo = yo_screw and p_set is ignored), (19); tunable; in [0, 20 mm]">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="2.5089317247236715e-3" min="0" max="0.02"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="set_by_screw" valueReference="401" causality="parameter" variability="fixed" initial="exact"
+      description="Set the pilot precompression directly (yo = yo_screw, p_set and Q_set ignored) instead of solving it from p_set and Q_set">
+      <Boolean start="false"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -557,6 +579,7 @@
       <Unknown index="12"/>
       <Unknown index="13"/>
       <Unknown index="14"/>
+      <Unknown index="43"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>

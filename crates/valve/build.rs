@@ -11,11 +11,13 @@ use std::path::Path;
 mod table {
     use fmi_md::declare_values as named_values;
     use std::f64::consts::FRAC_PI_4;
+    include!("src/model/bounds.rs");
     include!("src/model/table.rs");
 }
 
 fn main() {
     println!("cargo:rerun-if-changed=src/model/table.rs");
+    println!("cargo:rerun-if-changed=src/model/bounds.rs");
     let declared = fmi_md::xml::Declared {
         params: table::PARAM_SPECS(),
         inputs: table::INPUT_SPECS(),

@@ -30,6 +30,10 @@ pub enum Rule<V: 'static> {
     Below(Limit<V>),
     /// `> 0` and above a limit computed from the other values.
     Above(Limit<V>),
+    /// In `(0, max]`: a quantity with a largest meaningful value.
+    PositiveUpTo(f64),
+    /// In `[0, max]`.
+    NonNegativeUpTo(f64),
 }
 
 /// A bound that depends on other values of the table, e.g. `V1 > As xmax`.
@@ -50,6 +54,9 @@ pub enum Variability {
     Fixed,
     /// Settable while running (a set screw).
     Tunable,
+    /// Computed by the model from other values (FMI `calculatedParameter`,
+    /// tunable): read, never set; its default is the value for the defaults.
+    Calculated,
     /// An input (continuous in time).
     Continuous,
 }
@@ -108,6 +115,24 @@ impl<V> Spec<V> {
             Rule::Coefficient => (value <= 0.0 || value > 1.0).then_some("must be in (0, 1]"),
             Rule::Angle => (value <= 0.0 || value >= std::f64::consts::FRAC_PI_2)
                 .then_some("must be in (0, pi/2)"),
+            Rule::PositiveUpTo(max) => {
+                if value <= 0.0 {
+                    Some("must be > 0")
+                } else if value > max {
+                    return fail(format!("must be <= {max:e}"));
+                } else {
+                    None
+                }
+            }
+            Rule::NonNegativeUpTo(max) => {
+                if value < 0.0 {
+                    Some("must be >= 0")
+                } else if value > max {
+                    return fail(format!("must be <= {max:e}"));
+                } else {
+                    None
+                }
+            }
         };
         if let Some(reason) = bad {
             return fail(reason.into());
@@ -256,8 +281,27 @@ macro_rules! __variability {
     (tunable) => {
         $crate::values::Variability::Tunable
     };
+    (calculated) => {
+        $crate::values::Variability::Calculated
+    };
     (continuous) => {
         $crate::values::Variability::Continuous
+    };
+}
+
+/// The [`crate::xml::declared::RuleKind`] of a row's rule: the arguments that
+/// are functions of the model are dropped, the constant bounds kept.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __rule_kind {
+    (PositiveUpTo($max:expr)) => {
+        $crate::xml::declared::RuleKind::PositiveUpTo($max)
+    };
+    (NonNegativeUpTo($max:expr)) => {
+        $crate::xml::declared::RuleKind::NonNegativeUpTo($max)
+    };
+    ($rule:ident $( ( $rarg:expr ) )?) => {
+        $crate::xml::declared::RuleKind::$rule
     };
 }
 
@@ -281,7 +325,7 @@ macro_rules! declare_values {
                 name: stringify!($field),
                 unit: $unit,
                 default: $default,
-                rule: $crate::xml::declared::RuleKind::$rule,
+                rule: $crate::__rule_kind!($rule $( ( $rarg ) )?),
                 variability: $crate::__variability!($var),
                 description: $desc,
             }, )*]

@@ -253,9 +253,13 @@ impl ValveSim {
         &self.params
     }
 
-    /// Replace the parameters (e.g. the tunable `yo`); restarts the integrator.
+    /// Replace the parameters (e.g. the tunable `yo`); restarts the integrator
+    /// where the equations change (not for the set-pressure pair alone, which
+    /// acts only through `yo`).
     pub fn set_params(&mut self, p: Params) {
-        if p != self.params {
+        if p.values().same_equations(self.params.values()) {
+            self.params = p;
+        } else {
             self.rewind();
             self.params = p;
             self.solver.restart();

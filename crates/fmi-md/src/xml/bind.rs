@@ -13,7 +13,7 @@ use std::collections::BTreeSet;
 fn variability_name(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
+        Variability::Tunable | Variability::Calculated => "tunable",
         Variability::Continuous => "continuous",
     }
 }
@@ -21,12 +21,24 @@ fn variability_name(v: Variability) -> &'static str {
 /// A Real variable against a row of the model's value table.
 fn row(c: &mut Ctx, v: &Var, r: &Row, table: &str) {
     let at = format!("`{}`", v.name);
+    let calculated = r.variability == Variability::Calculated;
     match &v.start {
-        Some(Start::Real(x)) if *x == r.default => {}
+        None if calculated => {}
+        Some(Start::Real(x)) if *x == r.default && !calculated => {}
+        other if calculated => c.bad(format!(
+            "{at}: a calculated parameter has no XML start (got {other:?})"
+        )),
         other => c.bad(format!(
             "{at}: XML start {other:?} differs from the default {:?} of the model's {table}",
             r.default
         )),
+    }
+    let want_causality = if calculated { "calculatedParameter" } else { "parameter" };
+    if r.variability != Variability::Continuous && v.causality != want_causality {
+        c.bad(format!(
+            "{at}: XML causality \"{}\", the model's {table} says \"{want_causality}\"",
+            v.causality
+        ));
     }
     if v.unit.as_deref() != Some(r.unit) {
         c.bad(format!(
@@ -76,7 +88,7 @@ pub(crate) fn bind(
         let n = v.name.as_str();
         let real = v.ty == Type::Real;
         let bound = match v.causality.as_str() {
-            "parameter" if real => position(d.params.iter().map(|r| r.name), n).map(|i| {
+            "parameter" | "calculatedParameter" if real => position(d.params.iter().map(|r| r.name), n).map(|i| {
                 row(c, v, &d.params[i], "parameter table");
                 Bound::Param(i)
             }),

@@ -162,7 +162,7 @@ fn vr_range(ty: Type, causality: &str) -> Option<(u32, u32, &'static str)> {
     match (ty, causality) {
         (Type::Real, "output") => Some((0, 99, "Real outputs")),
         (Type::Real, "input") => Some((100, 199, "Real inputs")),
-        (Type::Real, "parameter") => Some((200, 299, "Real parameters")),
+        (Type::Real, "parameter" | "calculatedParameter") => Some((200, 299, "Real parameters")),
         (Type::Real, "local") => Some((300, 399, "Real locals (state derivatives)")),
         (Type::Boolean, _) => Some((400, 499, "Booleans")),
         _ => None,

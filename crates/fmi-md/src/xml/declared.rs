@@ -7,7 +7,7 @@ use crate::values::Variability;
 
 /// The kind of a row's rule (its arguments, functions of the model, are not
 /// needed to check the XML).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum RuleKind {
     Finite,
     Positive,
@@ -16,6 +16,10 @@ pub enum RuleKind {
     Angle,
     Below,
     Above,
+    /// In `(0, max]`.
+    PositiveUpTo(f64),
+    /// In `[0, max]`.
+    NonNegativeUpTo(f64),
 }
 
 impl RuleKind {
@@ -29,6 +33,7 @@ impl RuleKind {
             Self::Positive | Self::NonNegative | Self::Below | Self::Above => (Some(0.0), None),
             Self::Coefficient => (Some(0.0), Some(1.0)),
             Self::Angle => (Some(0.0), Some(std::f64::consts::FRAC_PI_2)),
+            Self::PositiveUpTo(max) | Self::NonNegativeUpTo(max) => (Some(0.0), Some(max)),
         }
     }
 }

@@ -33,6 +33,7 @@ pub mod equilibrium;
 pub mod nonlinear;
 mod parallel;
 pub mod search;
+pub mod set_pressure;
 pub mod sheet;
 pub mod stability;
 mod summary;

@@ -36,12 +36,16 @@ impl FmiModel for Valve {
             inputs: Inputs::default(),
             slopes: NO_SLOPE,
             steady_init: false,
+            set_by_screw: false,
             rtol: md::DEFAULT_TOLERANCE,
             start_time: md::DEFAULT_START_TIME,
             stop_time: None,
             run: Run::Setup(Interface::CoSimulation),
             initial_cache: std::cell::RefCell::new(None::<InitialCache>),
             in_step: false,
+            setting_cache: std::cell::RefCell::new(None),
+            vouched: std::cell::Cell::new(None),
+            warning: None,
         }
     }
 
@@ -76,6 +80,8 @@ impl FmiModel for Valve {
         let Run::Setup(interface) = self.run else {
             return Err(ModelError::error("already initialised"));
         };
+        // The parameters with `yo` solved from `p_set` and `Q_set` (or the screw's):
+        // an unreachable pair is an error here, naming the reachable range.
         let p = self.checked_params()?;
         self.inputs
             .validate()
@@ -83,6 +89,8 @@ impl FmiModel for Valve {
         // The rest state or the equilibrium (cached if fmi2GetReal already asked for it).
         let x0 = self.initial_state(&p)?;
         *self.initial_cache.get_mut() = None;
+        *self.setting_cache.get_mut() = None;
+        self.params = *p.values();
         self.run = match interface {
             Interface::ModelExchange => Run::ModelExchange(MeRun {
                 t: self.start_time,
@@ -100,6 +108,10 @@ impl FmiModel for Valve {
             }
         };
         Ok(())
+    }
+
+    fn take_warning(&mut self) -> Option<String> {
+        self.warning.take()
     }
 
     fn get_real(&self, vr: ValueReference) -> Result<f64, ModelError> {

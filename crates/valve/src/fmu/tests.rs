@@ -6,6 +6,7 @@
 
 use super::md::{self, DERIVATIVES, INITIAL_UNKNOWNS, OUTPUTS, VARIABLES};
 use super::Valve;
+use crate::datasheet::set_pressure;
 use crate::model::{self, Inputs, ParamValues, Params, State, PARAM_SPECS, STATE_NAMES};
 use fmi_core::{FmiModel, Phase, Severity};
 use fmi_md::vars::{Causality, DependencyKind, Initial, Start, VarType, Variability};
@@ -28,6 +29,16 @@ fn every_param_spec_is_in_the_xml_with_its_start_unit_and_variability() {
     for s in &PARAM_SPECS {
         let v = var(s.name);
         assert_eq!(v.ty, VarType::Real, "{}", s.name);
+        assert_eq!(v.unit, Some(s.unit), "{}: unit", s.name);
+        if s.variability == fmi_md::values::Variability::Calculated {
+            // yo: computed from p_set and Q_set, tunable, no start.
+            assert_eq!(s.name, "yo");
+            assert_eq!(v.causality, Causality::CalculatedParameter);
+            assert_eq!(v.initial, Some(Initial::Calculated));
+            assert_eq!(v.variability, Variability::Tunable);
+            assert_eq!(v.start, Start::None);
+            continue;
+        }
         assert_eq!(v.causality, Causality::Parameter, "{}", s.name);
         assert_eq!(v.initial, Some(Initial::Exact), "{}", s.name);
         assert_eq!(
@@ -36,7 +47,6 @@ fn every_param_spec_is_in_the_xml_with_its_start_unit_and_variability() {
             "{}: XML start vs PARAM_SPECS default",
             s.name
         );
-        assert_eq!(v.unit, Some(s.unit), "{}: unit", s.name);
         let want = if s.tunable() {
             Variability::Tunable
         } else {
@@ -62,14 +72,15 @@ fn every_real_parameter_of_the_xml_is_a_param_spec() {
         .iter()
         .filter(|v| v.causality == Causality::Parameter && v.ty == VarType::Real)
         .count();
-    assert_eq!(n, PARAM_SPECS.len());
-    // Only yo is tunable (docs/model.md 8).
+    // yo is the one calculated parameter.
+    assert_eq!(n + 1, PARAM_SPECS.len());
+    // The set-pressure pair, the screw and the calculated yo are tunable (docs/model.md 8).
     let tunable: Vec<_> = VARIABLES
         .iter()
         .filter(|v| v.variability == Variability::Tunable)
         .map(|v| v.name)
         .collect();
-    assert_eq!(tunable, ["yo"]);
+    assert_eq!(tunable, ["yo", "p_set", "Q_set", "yo_screw"]);
 }
 
 #[test]
@@ -123,9 +134,10 @@ fn states_and_flows_are_calculated_outputs_and_steady_init_is_false() {
             Start::Boolean(false)
         )
     );
-    // Every output and every state derivative is an initial unknown (calculated).
+    // Every output, the calculated yo and every state derivative is an initial unknown.
     let iu: Vec<usize> = INITIAL_UNKNOWNS.iter().map(|u| u.var).collect();
     let mut expected: Vec<usize> = OUTPUTS.iter().map(|u| u.var).collect();
+    expected.push(pos("yo"));
     expected.extend(DERIVATIVES.iter().map(|u| u.var));
     assert_eq!(iu, expected);
     // The derivatives, in state order: der(P) ... der(vy), of the states P ... vy.
@@ -359,6 +371,11 @@ fn start_values_are_readable_before_initialisation() {
                     .position(|d| VARIABLES[d.var].vr == info.vr);
                 assert_eq!(v.get_real(info.vr).unwrap(), f[k.unwrap()], "{}", info.name);
             }
+            (VarType::Real, Start::None) if info.causality == Causality::CalculatedParameter => {
+                // yo: solved from the default p_set and Q_set.
+                let yo = v.get_real(info.vr).unwrap();
+                assert!((yo / model::YO_DEFAULT - 1.0).abs() < 1e-12, "yo = {yo}");
+            }
             (VarType::Real, Start::None) => {
                 // Outputs: the initial state (rest at Pt = 0), all zero.
                 assert_eq!(v.get_real(info.vr).unwrap(), 0.0, "{}", info.name);
@@ -457,7 +474,7 @@ fn related_parameters_can_be_set_in_any_order() {
 }
 
 #[test]
-fn fixed_parameters_are_refused_after_initialisation_but_yo_is_tunable() {
+fn fixed_parameters_are_refused_after_initialisation_but_the_setting_is_tunable() {
     let mut v = running();
     let e = v.set_real(md::VR_kx, 6000.0, Phase::Running).unwrap_err();
     assert!(
@@ -470,31 +487,107 @@ fn fixed_parameters_are_refused_after_initialisation_but_yo_is_tunable() {
         .set_boolean(md::VR_steady_init, true, Phase::Running)
         .unwrap_err();
     assert!(e.message.contains("steady_init"), "{}", e.message);
-    v.set_real(md::VR_yo, 3e-3, Phase::Running).unwrap();
+    // p_set during a run: yo solved at the call, the run takes it.
+    v.set_real(md::VR_p_set, 150e5, Phase::Running).unwrap();
+    let want = set_pressure::solve_for(&ParamValues::default(), 150e5, model::Q_SET_DEFAULT)
+        .unwrap()
+        .yo;
+    assert_eq!(v.get_real(md::VR_yo).unwrap(), want);
+    assert_eq!(v.sim().unwrap().params().yo, want);
+    // Unreachable: an error naming the reachable range; the last good pair stays.
+    let e = v.set_real(md::VR_p_set, 2e5, Phase::Running).unwrap_err();
+    assert!(
+        e.message.contains("p_set") && e.message.contains("reach") && e.message.contains("bar"),
+        "{}",
+        e.message
+    );
+    assert_eq!(v.get_real(md::VR_p_set).unwrap(), 150e5);
+    assert_eq!(v.sim().unwrap().params().yo, want);
+    // yo itself is calculated: never set.
+    let e = v.set_real(md::VR_yo, 3e-3, Phase::Running).unwrap_err();
+    assert!(e.message.contains("p_set") && e.message.contains("yo_screw"), "{}", e.message);
+    assert_eq!(v.sim().unwrap().params().yo, want);
+}
+
+/// A multi-value set as the layers make it (the precheck, then each value on
+/// a copy): the pair is checked as a pair, not value by value.
+#[test]
+fn the_set_pressure_pair_is_checked_as_a_pair() {
+    let mut v = running();
+    // 20 bar at 1 L/min is below the reachable range alone (9.4 bar at yo = 0 is
+    // the floor only at 1 L/min); at 60 L/min it is reachable.
+    let vr = [md::VR_p_set, md::VR_Q_set];
+    let values = [120e5, 60.0 / 60_000.0];
+    assert!(v.precheck_reals(&vr, &values, Phase::Running).is_none());
+    let mut copy = v.clone();
+    for (&r, &x) in vr.iter().zip(&values) {
+        copy.set_real(r, x, Phase::Running).unwrap();
+    }
+    let want = set_pressure::solve_for(&ParamValues::default(), 120e5, 1e-3).unwrap().yo;
+    assert_eq!(copy.sim().unwrap().params().yo, want);
+    // An unreachable pair: refused at its last value, nothing changes.
+    let bad = [2e5, 1e-3];
+    match v.precheck_reals(&vr, &bad, Phase::Running) {
+        Some(Err((1, e))) => assert!(e.message.contains("reach"), "{}", e.message),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn the_screw_route_sets_yo_directly() {
+    let mut v = instantiated();
+    v.set_boolean(md::VR_set_by_screw, true, Phase::Instantiated).unwrap();
+    v.set_real(md::VR_yo_screw, 3e-3, Phase::Instantiated).unwrap();
+    // p_set is ignored by the screw route, even an unreachable one.
+    v.set_real(md::VR_p_set, 2e5, Phase::Instantiated).unwrap();
     assert_eq!(v.get_real(md::VR_yo).unwrap(), 3e-3);
+    v.enter_initialization().unwrap();
+    v.exit_initialization().unwrap();
     assert_eq!(v.sim().unwrap().params().yo, 3e-3);
-    let e = v.set_real(md::VR_yo, -1e-3, Phase::Running).unwrap_err();
-    assert!(e.message.contains("yo"), "{}", e.message);
-    assert_eq!(v.sim().unwrap().params().yo, 3e-3);
+    v.set_real(md::VR_yo_screw, 3.5e-3, Phase::Running).unwrap();
+    assert_eq!(v.sim().unwrap().params().yo, 3.5e-3);
+    let e = v.set_real(md::VR_yo_screw, 0.03, Phase::Running).unwrap_err();
+    assert!(e.message.contains("yo_screw"), "{}", e.message);
+    assert_eq!(v.sim().unwrap().params().yo, 3.5e-3);
+}
+
+#[test]
+fn an_unreachable_set_pressure_fails_initialisation_and_a_high_one_warns() {
+    let mut v = instantiated();
+    v.set_real(md::VR_p_set, 3e5, Phase::Instantiated).unwrap();
+    v.enter_initialization().unwrap();
+    let e = v.exit_initialization().unwrap_err();
+    assert!(e.message.contains("p_set") && e.message.contains("bar"), "{}", e.message);
+    let mut v = instantiated();
+    v.set_real(md::VR_p_set, 400e5, Phase::Instantiated).unwrap();
+    let w = v.take_warning().expect("a warning above the rating");
+    assert!(w.contains("315") && w.contains("400"), "{w}");
+    assert_eq!(v.take_warning(), None);
+    v.set_real(md::VR_p_set, 300e5, Phase::Instantiated).unwrap();
+    assert_eq!(v.take_warning(), None);
+    let e = v.set_real(md::VR_p_set, 700e5, Phase::Instantiated).unwrap_err();
+    assert!(e.message.contains("p_set"), "{}", e.message);
+    assert_eq!(v.take_warning(), None);
 }
 
 /// FMI 2.0 ME: in continuous-time mode only continuous inputs may be set; a
 /// tunable parameter waits for event mode (`Phase::Running`).
 #[test]
-fn model_exchange_takes_yo_in_event_mode_only() {
+fn model_exchange_takes_the_setting_in_event_mode_only() {
     let mut v = running();
     let e = v
-        .set_real(md::VR_yo, 3e-3, Phase::ContinuousTime)
+        .set_real(md::VR_p_set, 150e5, Phase::ContinuousTime)
         .unwrap_err();
     assert!(
-        e.message.contains("yo") && e.message.contains("event mode"),
+        e.message.contains("p_set") && e.message.contains("event mode"),
         "{}",
         e.message
     );
-    assert_eq!(v.get_real(md::VR_yo).unwrap(), ParamValues::default().yo);
+    assert_eq!(v.get_real(md::VR_p_set).unwrap(), ParamValues::default().p_set);
     v.set_real(md::VR_av, 1e-5, Phase::ContinuousTime).unwrap();
-    v.set_real(md::VR_yo, 3e-3, Phase::Running).unwrap();
-    assert_eq!(v.get_real(md::VR_yo).unwrap(), 3e-3);
+    v.set_real(md::VR_p_set, 150e5, Phase::Running).unwrap();
+    assert_eq!(v.get_real(md::VR_p_set).unwrap(), 150e5);
+    assert!(v.get_real(md::VR_yo).unwrap() > model::YO_DEFAULT);
 }
 
 #[test]
@@ -587,9 +680,9 @@ fn steady_init_starts_at_the_equilibrium() {
         f[0]
     );
     // Regression pin (the project's own figure, docs/model.md 9: the default valve
-    // relieves 30 L/min at 109.26 bar), held to 1 %; the independent checks are the
+    // relieves 30 L/min at 100.99 bar, friction left out), held to 1 %; the independent checks are the
     // Python oracle's transients (tests/python/test_oracle_transients.py).
-    assert!((P0 - 109.26e5).abs() < 0.01 * 109.26e5, "P = {P0}");
+    assert!((P0 - 100.99e5).abs() < 0.01 * 100.99e5, "P = {P0}");
 }
 
 #[test]

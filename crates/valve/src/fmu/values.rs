@@ -4,8 +4,9 @@
 //! rejected call changes nothing.
 
 use super::md;
-use super::valve::{Run, Valve, NO_SLOPE};
-use crate::model::{self, Inputs, Outputs, Params, State, N_STATES, PARAM_SPECS};
+use super::valve::{solve_yo, Run, Valve, NO_SLOPE};
+use crate::datasheet::set_pressure;
+use crate::model::{self, Inputs, Outputs, ParamValues, Params, State, N_STATES, PARAM_SPECS};
 use fmi_core::{ModelError, Phase, ValueReference};
 use fmi_md::vars::{Bound, Causality, VarType, Variability, VariableInfo};
 
@@ -66,6 +67,11 @@ impl Valve {
                 Ok(output_value(i, &x, &q))
             }
             Bound::Input(i) => Ok(self.current_inputs().to_array()[i]),
+            // `yo` before initialisation: solved for the parameters set so far.
+            Bound::Param(i) if v.causality == Causality::CalculatedParameter => {
+                debug_assert_eq!(PARAM_SPECS[i].name, "yo");
+                self.resolved_yo()
+            }
             Bound::Param(i) => Ok(self.params.to_array()[i]),
             // der(state): dx/dt at the current state and inputs.
             Bound::Derivative(i) => {
@@ -109,6 +115,9 @@ impl Valve {
         vr: &[ValueReference],
         values: &[f64],
     ) -> Option<Result<(), (usize, ModelError)>> {
+        if let Some(refused) = self.precheck_setting(vr, values) {
+            return Some(Err(refused));
+        }
         let mut u = self.current_inputs();
         for (k, (&r, &value)) in vr.iter().zip(values).enumerate() {
             let Ok((_, Bound::Input(i))) = lookup(r, VarType::Real) else {
@@ -125,10 +134,52 @@ impl Valve {
         Some(Ok(()))
     }
 
+    /// A multi-value set during a run that changes `p_set` or `Q_set` (by the
+    /// set-pressure route): the pair the call leaves is solved here, as a
+    /// pair. Refused: the index of its last `p_set`/`Q_set` value and the
+    /// error. Reachable: `None`, and the solved pair is vouched for, so that
+    /// the values are then set one at a time without checking the pairs in
+    /// between.
+    fn precheck_setting(
+        &self,
+        vr: &[ValueReference],
+        values: &[f64],
+    ) -> Option<(usize, ModelError)> {
+        if !self.initialised() || self.set_by_screw {
+            return None;
+        }
+        let (mut p_set, mut q_set) = (self.params.p_set, self.params.Q_set);
+        let mut last = None;
+        for (k, (&r, &value)) in vr.iter().zip(values).enumerate() {
+            if r == md::VR_p_set {
+                p_set = value;
+            } else if r == md::VR_Q_set {
+                q_set = value;
+            } else {
+                continue;
+            }
+            last = Some(k);
+        }
+        let k = last?;
+        let mut v = self.params;
+        v.p_set = p_set;
+        v.Q_set = q_set;
+        // A value outside its own range is left to the set itself (its message names it).
+        Params::new(v).ok()?;
+        match solve_yo(&v, false) {
+            Ok(yo) => {
+                self.vouched.set(Some((p_set, q_set, yo)));
+                None
+            }
+            Err(e) => Some((k, e)),
+        }
+    }
+
     /// fmi2GetBoolean.
     pub(super) fn boolean(&self, vr: ValueReference) -> Result<bool, ModelError> {
         match lookup(vr, VarType::Boolean)? {
             (_, Bound::Flag(0)) => Ok(self.steady_init),
+            (_, Bound::Flag(1)) => Ok(self.set_by_screw),
             (v, _) => Err(ModelError::error(format!("`{}` cannot be read", v.name))),
         }
     }
@@ -150,6 +201,10 @@ impl Valve {
         match bound {
             Bound::Flag(0) => {
                 self.steady_init = value;
+                Ok(())
+            }
+            Bound::Flag(1) => {
+                self.set_by_screw = value;
                 Ok(())
             }
             _ => Err(ModelError::error(format!("`{}` cannot be set", v.name))),
@@ -194,6 +249,11 @@ impl Valve {
         phase: Phase,
     ) -> Result<(), ModelError> {
         let name = v.name;
+        if v.causality == Causality::CalculatedParameter {
+            return Err(ModelError::error(format!(
+                "`{name}` is calculated from the set pressure p_set and its flow Q_set: set those, or set_by_screw = true and yo_screw"
+            )));
+        }
         if phase == Phase::ContinuousTime {
             return Err(ModelError::error(format!(
                 "`{name}` is a parameter: in continuous-time mode only inputs may be set (set it in event mode, FMI 2.0 ME)"
@@ -209,7 +269,26 @@ impl Valve {
         *candidate
             .get_mut(PARAM_SPECS[i].name)
             .expect("the binding is a row of the table") = value;
-        match Params::new(candidate) {
+        let checked = Params::new(candidate).map_err(|e| (e.name == name, e.to_string()));
+        let checked = match checked {
+            Ok(_) if running => match self.running_yo(name, &candidate) {
+                Ok(Some(yo)) => {
+                    candidate.yo = yo;
+                    Params::new(candidate).map_err(|e| (true, e.to_string()))
+                }
+                // Within a vouched multi-value set: the pair is solved at its last value.
+                Ok(None) => {
+                    self.params = candidate;
+                    return Ok(());
+                }
+                Err(e) => return Err(e),
+            },
+            other => other,
+        };
+        if name == "p_set" && !self.set_by_screw {
+            self.warning = set_pressure::rating_warning(value);
+        }
+        match checked {
             Ok(p) => {
                 match &mut self.run {
                     Run::CoSimulation(sim) => sim.set_params(p),
@@ -221,7 +300,10 @@ impl Valve {
             }
             // A rule of this parameter (its range, or a rule between
             // parameters named after it): rejected, the stored value unchanged.
-            Err(e) if e.name == name || running => Err(ModelError::error(e.to_string())),
+            Err((own, e)) if own || running => {
+                self.warning = None;
+                Err(ModelError::error(e))
+            }
             // A rule named after another parameter (e.g. `V1 > As xmax` after a
             // larger `Ds`): accepted, so that related parameters can be set in
             // any order; fmi2ExitInitializationMode fails if it still holds.
@@ -229,6 +311,29 @@ impl Valve {
                 self.params = candidate;
                 Ok(())
             }
+        }
+    }
+
+    /// The precompression [m] after the tunable parameter `name` takes its
+    /// value in `candidate` during a run: solved now from the set-pressure pair
+    /// (an unreachable pair is the error), `yo_screw` by the screw route, the
+    /// present one where the route ignores the parameter; `None` inside a
+    /// vouched multi-value set before its pair is complete.
+    fn running_yo(&self, name: &str, candidate: &ParamValues) -> Result<Option<f64>, ModelError> {
+        let pair = name == "p_set" || name == "Q_set";
+        if self.set_by_screw {
+            return Ok(Some(if name == "yo_screw" { candidate.yo_screw } else { self.params.yo }));
+        }
+        if !pair {
+            return Ok(Some(self.params.yo));
+        }
+        match self.vouched.get() {
+            Some((ps, qs, yo)) if (ps, qs) == (candidate.p_set, candidate.Q_set) => {
+                self.vouched.set(None);
+                Ok(Some(yo))
+            }
+            Some(_) => Ok(None),
+            None => solve_yo(candidate, false).map(Some),
         }
     }
 

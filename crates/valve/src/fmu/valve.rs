@@ -3,6 +3,7 @@
 //! All quantities SI (pressures Pa gauge, flows m3/s, lifts m, areas m2).
 
 use super::me::MeRun;
+use crate::datasheet::set_pressure;
 use crate::model::{self, rest_state, Inputs, Outputs, ParamValues, Params, State};
 use crate::simulator::ValveSim;
 use fmi_core::ModelError;
@@ -46,6 +47,8 @@ pub struct Valve {
     pub(super) slopes: Inputs,
     /// Start at the equilibrium instead of the rest state.
     pub(super) steady_init: bool,
+    /// The pilot precompression is `yo_screw`, not solved from `p_set` and `Q_set`.
+    pub(super) set_by_screw: bool,
     /// Relative tolerance of the integrator (fmi2SetupExperiment; default: the XML's).
     pub(super) rtol: f64,
     /// fmi2SetupExperiment start time [s].
@@ -63,6 +66,46 @@ pub struct Valve {
     /// steps): an input set now is a continuous change, not a jump.
     #[serde(skip)]
     pub(super) in_step: bool,
+    /// The precompression solved before initialisation, with the parameters
+    /// (`yo` left out) and the route it was solved for: fmi2GetReal of `yo` or
+    /// of the initial unknowns would otherwise solve again on every call.
+    #[serde(skip)]
+    pub(super) setting_cache: std::cell::RefCell<Option<SettingCache>>,
+    /// A `p_set`, `Q_set` pair a multi-value set during a run was checked for
+    /// as a whole (its solved `yo`): the values of the call are then set one at
+    /// a time without checking the pairs in between.
+    #[serde(skip)]
+    pub(super) vouched: std::cell::Cell<Option<(f64, f64, f64)>>,
+    /// A warning for the host's log, taken by the layer after the call.
+    #[serde(skip)]
+    pub(super) warning: Option<String>,
+}
+
+/// A solved precompression (or the error), and what it was solved from.
+#[derive(Clone, Debug)]
+pub(super) struct SettingCache {
+    params: ParamValues,
+    by_screw: bool,
+    yo: Result<f64, ModelError>,
+}
+
+/// `v` without its calculated `yo` (the key of what `yo` is solved from).
+fn without_yo(v: &ParamValues) -> ParamValues {
+    let mut w = *v;
+    w.yo = 0.0;
+    w
+}
+
+/// The precompression [m] for the parameters `v`: `yo_screw` by the screw
+/// route, else solved from `p_set` and `Q_set` by the static equations (an
+/// error names the range the valve reaches).
+pub(super) fn solve_yo(v: &ParamValues, by_screw: bool) -> Result<f64, ModelError> {
+    if by_screw {
+        return Ok(v.yo_screw);
+    }
+    set_pressure::solve(v)
+        .map(|s| s.yo)
+        .map_err(|e| ModelError::error(e.to_string()))
 }
 
 /// An initial state (or the error finding it), and what it was computed from.
@@ -154,9 +197,38 @@ impl Valve {
         }
     }
 
-    /// The validated parameters (an error names the offending parameter).
+    /// The validated parameters (an error names the offending parameter), with
+    /// `yo` solved from `p_set` and `Q_set` (or `yo_screw`) before
+    /// initialisation; in a run the stored `yo` is the solved one.
     pub(super) fn checked_params(&self) -> Result<Params, ModelError> {
-        Params::new(self.params).map_err(|e| ModelError::error(e.to_string()))
+        let p = Params::new(self.params).map_err(|e| ModelError::error(e.to_string()))?;
+        if self.initialised() {
+            return Ok(p);
+        }
+        p.with_yo(self.resolved_yo()?)
+            .map_err(|e| ModelError::error(e.to_string()))
+    }
+
+    /// The precompression [m] for the parameters as set: in a run the stored
+    /// one; before initialisation solved (and cached) for what is set now.
+    pub(super) fn resolved_yo(&self) -> Result<f64, ModelError> {
+        if self.initialised() {
+            return Ok(self.params.yo);
+        }
+        let key = without_yo(&self.params);
+        let mut cache = self.setting_cache.borrow_mut();
+        if let Some(c) = cache.as_ref() {
+            if c.params == key && c.by_screw == self.set_by_screw {
+                return c.yo.clone();
+            }
+        }
+        let yo = solve_yo(&self.params, self.set_by_screw);
+        *cache = Some(SettingCache {
+            params: key,
+            by_screw: self.set_by_screw,
+            yo: yo.clone(),
+        });
+        yo
     }
 
     /// The initial state for the current parameters and inputs: the rest

@@ -49,4 +49,8 @@ pub const FIRST_SET: ParamValues = ParamValues {
     dptr: 1e4,
     kc: 1e8,
     zc: 1.0,
+    // Set by the screw (yo above): the set-pressure pair is not used for it.
+    p_set: 100e5,
+    Q_set: super::Q_SET_DEFAULT,
+    yo_screw: 2e-3,
 };

@@ -27,4 +27,4 @@ pub use state::{
     N_STATES, STATE_NAMES,
 };
 pub use steady::{steady_init, SteadyError};
-pub use variables::FLAGS;
+pub use variables::{FLAGS, P_SET_MAX, Q_SET_DEFAULT, Q_SET_MAX, RATED_PRESSURE, YO_DEFAULT, YO_MAX};

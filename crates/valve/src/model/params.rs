@@ -27,6 +27,22 @@ impl ParamValues {
     }
 }
 
+impl ParamValues {
+    /// Whether `self` and `other` give the same equations: equal but for the
+    /// set-pressure pair `p_set`, `Q_set` and `yo_screw`, which act only
+    /// through the precompression `yo`.
+    #[must_use]
+    pub fn same_equations(&self, other: &ParamValues) -> bool {
+        let route_free = |v: &ParamValues| ParamValues {
+            p_set: 0.0,
+            Q_set: 0.0,
+            yo_screw: 0.0,
+            ..*v
+        };
+        route_free(self) == route_free(other)
+    }
+}
+
 /// A parameter value that was rejected, or an unknown parameter name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {

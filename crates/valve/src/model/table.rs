@@ -42,7 +42,7 @@ named_values! {
         beta = 0.5235987755982988, "rad", Angle, fixed, "Pilot poppet half angle (30 deg), (21)-(23); in (0, pi/2)";
         my = 2.5e-3, "kg", Positive, fixed, "Pilot poppet mass, (19); must be > 0";
         ky = 46000.0, "N/m", Positive, fixed, "Pilot spring stiffness, (19); must be > 0";
-        yo = 2.7318e-3, "m", NonNegative, tunable, "Pilot spring precompression, the set-pressure screw (2.7318 mm: the 100 bar setting ky yo / aP0), (19); tunable; must be >= 0";
+        yo = YO_DEFAULT, "m", NonNegativeUpTo(YO_MAX), calculated, "Pilot spring precompression, (19): calculated from p_set and Q_set by the static equations (or yo_screw where set_by_screw); in [0, 20 mm]";
         ymax = 1e-3, "m", Below(YMAX_MAX), fixed, "Pilot stroke (seat and stroke stops of (19)); must be > 0 and ymax sin(beta) cos(beta) < dp/2";
         Cdp = 0.62, "1", Coefficient, fixed, "Pilot discharge coefficient, (18), (20), (21); in (0, 1]";
         Cc2 = 0.64, "1", Coefficient, fixed, "Pilot jet contraction coefficient, (21); in (0, 1]";
@@ -56,6 +56,9 @@ named_values! {
         dptr = 1e4, "Pa", Positive, fixed, "Transition pressure of the regularised turbulent law, (3), (4), (18), jet forces (21); must be > 0";
         kc = 1e8, "N/m", Positive, fixed, "Stiffness of the seat and stroke stops, (7), (19); must be > 0";
         zc = 1.0, "1", Positive, fixed, "Damping ratio of the seat and stroke stops, (7), (19); must be > 0";
+        p_set = 100e5, "Pa", PositiveUpTo(P_SET_MAX), tunable, "Set pressure: the static inlet pressure (gauge, Pt = 0) at which the valve passes Q_set on the rising branch; sets yo; tunable; in (0, 630 bar], above the rated 315 bar with a warning";
+        Q_set = Q_SET_DEFAULT, "m3/s", PositiveUpTo(Q_SET_MAX), tunable, "Reference flow of the set pressure p_set (1 L/min); tunable; in (0, 600 L/min]";
+        yo_screw = YO_DEFAULT, "m", NonNegativeUpTo(YO_MAX), tunable, "Pilot spring precompression where set_by_screw is true (then yo = yo_screw and p_set is ignored), (19); tunable; in [0, 20 mm]";
     }
 }
 
@@ -78,4 +81,6 @@ pub const FLOW_NAMES: [&str; 7] = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"];
 
 /// The Boolean parameters and their defaults: `steady_init` starts the run at
 /// the equilibrium for the inputs at the start time instead of the rest state.
-pub const FLAGS: [(&str, bool); 1] = [("steady_init", false)];
+/// `set_by_screw` sets the pilot precompression directly (`yo = yo_screw`)
+/// instead of solving it from `p_set` and `Q_set`.
+pub const FLAGS: [(&str, bool); 2] = [("steady_init", false), ("set_by_screw", false)];

@@ -29,4 +29,5 @@ pub(crate) const V1_MIN: Limit<ParamValues> = Limit {
     why: "",
 };
 
+include!("bounds.rs");
 include!("table.rs");
