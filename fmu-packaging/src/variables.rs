@@ -82,10 +82,14 @@ mod tests {
         let c = read(XML, "modelDescription.xml", "pilot_valve").unwrap();
         let v = variables(&c);
         let yo = v.iter().find(|v| v.name == "yo").unwrap();
-        assert_eq!(yo.start, "0.0027318");
+        assert_eq!(yo.start, "");
         assert_eq!((yo.unit.as_str(), yo.display_unit.as_str()), ("m", "mm"));
         assert_eq!(yo.variability, "tunable");
+        assert_eq!(yo.causality, "calculatedParameter");
         assert!(yo.description.starts_with("Pilot spring precompression"));
+        let p_set = v.iter().find(|v| v.name == "p_set").unwrap();
+        assert_eq!(p_set.start, "1e7");
+        assert_eq!((p_set.unit.as_str(), p_set.display_unit.as_str()), ("Pa", "bar"));
         // P gives only a declaredType: its unit and display unit come from the type.
         let p = v.iter().find(|v| v.name == "P").unwrap();
         assert_eq!(

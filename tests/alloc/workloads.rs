@@ -1,6 +1,6 @@
 //! The workloads whose allocations are counted: S1 with its ramps (inputs and
 //! input derivatives set at every 1 ms point), S3 (input jumps: the integrator
-//! restarts), tuning `yo` in Step Mode, FMU states got into and set from an
+//! restarts), tuning `p_set` in Step Mode (a steady solve for `yo`), FMU states got into and set from an
 //! existing handle, and a Model Exchange loop. Each must make 0 allocations.
 
 use crate::counting::counted;
@@ -126,8 +126,8 @@ fn tuning_and_fmu_states_in_step_mode_allocate_nothing() {
         for k in 0..300 {
             unsafe {
                 if k % 100 == 50 {
-                    let yo = 2.7318e-3 * (1.0 + (k / 100) as f64 * 0.1);
-                    assert_eq!(fmi2SetReal(c, &md::VR_yo, 1, &yo), OK);
+                    let p_set = 100e5 * (1.0 + (k / 100) as f64 * 0.1);
+                    assert_eq!(fmi2SetReal(c, &md::VR_p_set, 1, &p_set), OK);
                 }
                 master_step(c, k, true, &vrs, &mut out);
                 if k == 200 {

@@ -1,6 +1,6 @@
 //! README, "Limits of the model": the seated parts penetrate their seats by
-//! their spring preload over the stop stiffness `kc` (x = -2.38 um; y = -1.26 um
-//! at the 100 bar setting, -3.96 um at 315 bar), measured through the FMU: the
+//! their spring preload over the stop stiffness `kc` (x = -2.38 um; y = -1.15 um
+//! at the 100 bar setting, -3.84 um at 315 bar), measured through the FMU: the
 //! steady state (steady_init) of the valve at rest (no pump flow, the DCV
 //! open, tank at 0) against the closed form of the seat's force balance,
 //! spring `k (pre + q)` against the stop `-kc q`: `q = -k pre / (kc + k)`.
@@ -10,10 +10,11 @@ use crate::support::*;
 #[test]
 fn seated_penetration_at_rest_is_the_preload_over_kc() {
     let host = Host::new();
-    // 100 bar (the default yo) and 315 bar (yo = 315e5 aP0 / ky = 8.6052 mm).
-    for (yo, y_readme) in [(2.7318e-3, -1.26e-6), (8.6052e-3, -3.96e-6)] {
-        let rest = [(md::VR_Qp, 0.0), (md::VR_av, 2e-5), (md::VR_yo, yo)];
+    // p_set = 100 bar (the default) and 315 bar; yo as the FMU solved it.
+    for (p_set, y_readme) in [(100e5, -1.15e-6), (315e5, -3.84e-6)] {
+        let rest = [(md::VR_Qp, 0.0), (md::VR_av, 2e-5), (md::VR_p_set, p_set)];
         let c = me_running(&host, &rest, true);
+        let yo = get(c, md::VR_yo);
         let (kx, xoo, ky, kc) = (
             get(c, md::VR_kx),
             get(c, md::VR_xoo),

@@ -225,10 +225,10 @@ fn steady_init_is_an_equilibrium_and_reset_keeps_model_exchange() {
         // |dx/dt| * 1 ms is negligible against the nominal.
         assert!(d[k].abs() * 1e-3 < 1e-8 * n[k], "der {k} = {}", d[k]);
     }
-    // Regression pin: 109.26 bar is the model's own S1 figure (docs/model.md 9: Radau5 of the same
-    // equations), it catches a change, not a wrong equation (docs/CLAIMS.md, regression pins).
-    // docs/model.md 9: the default valve relieves 30 L/min at 109.26 bar.
-    assert!((x[0] - 109.26e5).abs() < 0.005 * 109.26e5, "P = {}", x[0]);
+    // Regression pin: the model's own S1 figure (tests/pinned/s1_default.json: Radau5 of the
+    // same equations), it catches a change, not a wrong equation (docs/CLAIMS.md).
+    let pin = valve::scenario::pinned_s1().P;
+    assert!((x[0] - pin).abs() < 0.005 * pin, "P = {}", x[0]);
     unsafe {
         assert_eq!(fmi2Reset(c), OK);
         assert_eq!(
@@ -344,10 +344,11 @@ fn an_importers_own_implicit_euler_reaches_the_relief_pressure() {
     assert_eq!(set_states(c, &x), OK);
     let P = get(c, md::VR_P);
     println!("implicit Euler (h = 50 us) P(0.3 s) = {:.3} bar", P / 1e5);
-    // Regression pin: 109.26 bar is the model's own S1 figure (docs/model.md 9: Radau5 of the same
-    // equations), it catches a change, not a wrong equation (docs/CLAIMS.md, regression pins).
+    // Regression pin: the model's own S1 figure (tests/pinned/s1_default.json: Radau5 of the
+    // same equations), it catches a change, not a wrong equation (docs/CLAIMS.md).
+    let pin = valve::scenario::pinned_s1().P;
     assert!(
-        (P - 109.26e5).abs() < 0.005 * 109.26e5,
+        (P - pin).abs() < 0.005 * pin,
         "P = {} bar",
         P / 1e5
     );

@@ -1,6 +1,6 @@
 //! A rejected fmi2SetReal leaves the value that was to be set exactly as it
 //! was (read back with fmi2GetReal, bit for bit), and every other Real too:
-//! for a fixed parameter, the tunable `yo` and each input, in every mode
+//! for a fixed parameter, the tunable `p_set`, the calculated `yo` and each input, in every mode
 //! where it can be set (Co-Simulation: instantiated, initialization, step
 //! complete; Model Exchange: instantiated, initialization, event, continuous
 //! time), for NaN, infinities and values outside the variable's range; a
@@ -117,8 +117,8 @@ fn atomic(host: &Host, c: fmi2Component, mode: &str, readable: bool, with_yo: bo
     let before = snapshot(c, readable);
     let (vr, v) = if with_yo {
         (
-            &[md::VR_yo, md::VR_av, md::VR_Pt, md::VR_Qp][..],
-            &[3e-3, 1e-5, 1e4, f64::NAN][..],
+            &[md::VR_p_set, md::VR_av, md::VR_Pt, md::VR_Qp][..],
+            &[120e5, 1e-5, 1e4, f64::NAN][..],
         )
     } else {
         (
@@ -141,7 +141,7 @@ fn atomic(host: &Host, c: fmi2Component, mode: &str, readable: bool, with_yo: bo
 enum Settable {
     /// Inputs and every parameter (before initialisation ends).
     All,
-    /// Inputs and the tunable `yo` (CS step mode, ME event mode).
+    /// Inputs and the tunable `p_set` (CS step mode, ME event mode).
     Tunable,
     /// Inputs only (ME continuous-time mode).
     Inputs,
@@ -161,12 +161,14 @@ fn check_mode(
     h(md::VR_av, 1.5e-5, &[-1e-9, -1.0, f64::NAN, f64::INFINITY]);
     h(md::VR_Qp, 4e-4, &BAD_ANY);
     h(md::VR_Pt, 2e4, &BAD_ANY);
-    // The tunable set screw: yo >= 0.
+    // The tunable set pressure: in (0, 630 bar]; yo is calculated from it, never set.
+    let yo = if readable { get(c, md::VR_yo) } else { 2.5e-3 };
+    refused(host, c, mode, readable, md::VR_yo, &[yo, 2.9e-3]);
     if settable == Settable::Inputs {
-        let yo = get(c, md::VR_yo);
-        refused(host, c, mode, readable, md::VR_yo, &[yo, 2.9e-3, -1.0]);
+        let p_set = get(c, md::VR_p_set);
+        refused(host, c, mode, readable, md::VR_p_set, &[p_set, 120e5]);
     } else {
-        h(md::VR_yo, 2.9e-3, &[-1e-6, f64::NAN, f64::INFINITY]);
+        h(md::VR_p_set, 120e5, &[-1e5, 0.0, 700e5, f64::NAN, f64::INFINITY]);
     }
     // Fixed parameters: each with its own range rule.
     if settable == Settable::All {

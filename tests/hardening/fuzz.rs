@@ -372,7 +372,8 @@ impl Fuzz {
                     };
                     let v = self.rng.pick(&[fmi2False, fmi2True, 7, -1]);
                     status = (api.fmi2SetBoolean)(c, &vr, 1, &v);
-                    expect = if vr != md::VR_steady_init || sh.s == S::Done {
+                    let flag = vr == md::VR_steady_init || vr == md::VR_set_by_screw;
+                    expect = if !flag || sh.s == S::Done {
                         Expect::Error
                     } else {
                         Expect::Ok

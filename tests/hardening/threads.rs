@@ -4,10 +4,10 @@
 use crate::support::*;
 use valve::fmu::md;
 
-/// S1 at 1 ms to 0.3 s (closure transient included); yo differs per instance.
+/// S1 at 1 ms to 0.3 s (closure transient included); the set pressure differs per instance.
 fn spec(i: usize) -> Vec<(u32, f64)> {
-    let yo = [1e-3, 1.5e-3, 2e-3, 2.5e-3, 3e-3, 1e-3, 2e-3, 3.5e-3][i];
-    vec![(md::VR_yo, yo)]
+    let p_set = [50e5, 70e5, 90e5, 110e5, 130e5, 50e5, 90e5, 150e5][i];
+    vec![(md::VR_p_set, p_set)]
 }
 
 const H: f64 = 1e-3;
@@ -52,7 +52,7 @@ fn eight_threads_equal_serial_runs_bit_for_bit() {
             );
         }
     }
-    // The instances really differ (yo moves the set pressure).
+    // The instances really differ (p_set moves the relief pressure).
     assert_ne!(serial[0].last(), serial[4].last());
     println!(
         "8 threads: P(end) = {:?} bar",

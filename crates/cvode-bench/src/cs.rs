@@ -56,7 +56,8 @@ pub struct Counters {
 /// `simulate` at `(k + 1) dt`.
 pub fn crate_counters(sc: &Scenario, fmu_run: &[[f64; 3]]) -> Option<Counters> {
     let mut p = Params::default();
-    if let Some(yo) = sc.yo {
+    if let Some(p_set) = sc.p_set {
+        let yo = valve::datasheet::equilibrium::yo_for_setting(p.values(), p_set).ok()?;
         p = p.with_yo(yo).ok()?;
     }
     let spec = RunSpec {

@@ -93,10 +93,10 @@ impl<'a> Instance<'a> {
             return Err(format!("fmi2Instantiate failed: {:?}", host.take()));
         }
         let inst = Instance { api, c, host };
-        if let Some(yo) = sc.yo {
+        if let Some(p_set) = sc.p_set {
             inst.check(
-                unsafe { (api.set_real)(c, &md::VR_yo, 1, &yo) },
-                "fmi2SetReal(yo)",
+                unsafe { (api.set_real)(c, &md::VR_p_set, 1, &p_set) },
+                "fmi2SetReal(p_set)",
             )?;
         }
         let (defined, tol) = tolerance.map_or((fmi2False, 0.0), |t| (fmi2True, t));

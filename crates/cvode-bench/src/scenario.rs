@@ -1,10 +1,9 @@
 //! The scenarios the bench runs: the project's S1 and S3 schedules (`valve::scenario`) with
 //! the inputs held over each 1 ms communication step, at the default setting and at the
 //! data sheet's p-Q settings (`valve::datasheet::Config::default().pq_settings`), each set
-//! through the FMU's tunable `yo` as the data sheet sets it (`yo_for_setting`).
+//! through the FMU's tunable `p_set`, as the data sheet sets it.
 
 use valve::datasheet::{
-    equilibrium::{setting_of, yo_for_setting},
     Config, BAR,
 };
 use valve::model::{Inputs, ParamValues};
@@ -13,13 +12,13 @@ use valve::scenario::{s1_inputs, s3_inputs, S1_END};
 /// The communication step [s].
 pub const DT: f64 = 1e-3;
 
-/// One scenario: a schedule, its end, and the pilot precompression (None: the FMU's).
+/// One scenario: a schedule, its end, and the set pressure `p_set` [Pa] (None: the FMU's).
 #[derive(Clone, Debug)]
 pub struct Scenario {
     pub name: String,
     pub schedule: fn(f64) -> Inputs,
     pub t_end: f64,
-    pub yo: Option<f64>,
+    pub p_set: Option<f64>,
 }
 
 impl Scenario {
@@ -45,26 +44,26 @@ pub fn all(t_end: f64) -> Vec<Scenario> {
         name: "S1".into(),
         schedule: s1_inputs,
         t_end,
-        yo: None,
+        p_set: None,
     }];
     let defaults = ParamValues::default();
     for setting in Config::default().pq_settings {
         let bar = setting / BAR;
-        if (setting_of(&defaults) - setting).abs() < 0.5 * BAR {
+        if (defaults.p_set - setting).abs() < 0.5 * BAR {
             continue; // the default setting (100 bar): S1 itself
         }
         out.push(Scenario {
             name: format!("S1 {bar:.0} bar"),
             schedule: s1_inputs,
             t_end,
-            yo: Some(yo_for_setting(&defaults, setting)),
+            p_set: Some(setting),
         });
     }
     out.push(Scenario {
         name: "S3".into(),
         schedule: s3_inputs,
         t_end,
-        yo: None,
+        p_set: None,
     });
     out
 }

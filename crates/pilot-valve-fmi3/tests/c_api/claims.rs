@@ -6,7 +6,7 @@
 //!   step leaves the FMU where the step started (lastSuccessfulTime = t, every
 //!   variable bit for bit as before the call), after which a normal step runs;
 //! - a rejected fmi3SetFloat64 leaves the value that was set (and every other
-//!   Float64) exactly as it was, for inputs, the tunable `yo` and a fixed
+//!   Float64) exactly as it was, for inputs, the tunable `p_set`, the calculated `yo` and a fixed
 //!   parameter, in Initialization Mode and Step Mode (Co-Simulation) and in
 //!   Initialization, Event and Continuous-Time Mode (Model Exchange);
 //! - no global mutable state in the binary (`tests/common/global_state.rs`).
@@ -37,6 +37,9 @@ fn the_step_limit_discards_and_rolls_back_to_the_step_start() {
     let c = instantiate_cs(&host, "limit", None);
     assert!(!c.is_null(), "{:?}", host.take());
     enter_init(c, 1e-6, None);
+    // The chattering pilot has no stable set point: set by the screw.
+    let screw = fmi3Boolean(1);
+    assert_eq!(unsafe { (api().fmi3SetBoolean)(c, &md::VR_set_by_screw, 1, &screw, 1) }, OK);
     assert_eq!(set(c, md::VR_cy, 10.0), OK);
     assert_eq!(set_all(c, &INPUTS, &[0.0, 5e-4, 0.0]), OK);
     exit_init(c);
@@ -92,7 +95,7 @@ fn holds(host: &Host, c: fmi3Instance, mode: &str, vr: u32, ok: f64, bad: &[f64]
 enum Settable {
     /// Inputs and every parameter (Initialization Mode).
     All,
-    /// Inputs and the tunable `yo` (CS Step Mode, ME Event Mode).
+    /// Inputs and the tunable `p_set` (CS Step Mode, ME Event Mode).
     Tunable,
     /// Inputs only (ME Continuous-Time Mode).
     Inputs,
@@ -114,10 +117,12 @@ fn check_mode(host: &Host, c: fmi3Instance, mode: &str, settable: Settable) {
     h(md::VR_av, 1.5e-5, &[-1e-9, f64::NAN, f64::INFINITY]);
     h(md::VR_Qp, 4e-4, &[f64::NAN, f64::NEG_INFINITY]);
     h(md::VR_Pt, 2e4, &[f64::NAN, f64::INFINITY]);
+    // yo is calculated from the set pressure: never set.
+    refused(host, c, mode, md::VR_yo, &[get(c, md::VR_yo), 2.9e-3]);
     if settable == Settable::Inputs {
-        refused(host, c, mode, md::VR_yo, &[get(c, md::VR_yo), 2.9e-3]);
+        refused(host, c, mode, md::VR_p_set, &[get(c, md::VR_p_set), 120e5]);
     } else {
-        h(md::VR_yo, 2.9e-3, &[-1e-6, f64::NAN]);
+        h(md::VR_p_set, 120e5, &[-1e5, 700e5, f64::NAN]);
     }
     if settable == Settable::All {
         h(md::VR_rho, 880.0, &[0.0, -1.0, f64::NAN]);

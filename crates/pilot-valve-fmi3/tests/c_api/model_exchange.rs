@@ -65,11 +65,11 @@ fn the_importers_calling_sequence() {
             OK
         );
         assert_eq!((e, t), (fmi3False, fmi3False));
-        // The tunable yo: in Event Mode, not in Continuous-Time Mode.
-        assert_eq!(set(c, md::VR_yo, 2.5e-3), ERROR);
+        // The tunable p_set: in Event Mode, not in Continuous-Time Mode.
+        assert_eq!(set(c, md::VR_p_set, 120e5), ERROR);
         assert!(host.logged(ERROR, "in continuous-time mode only inputs may be set"));
         assert_eq!((api.fmi3EnterEventMode)(c), OK);
-        assert_eq!(set(c, md::VR_yo, 2.5e-3), OK);
+        assert_eq!(set(c, md::VR_p_set, 120e5), OK);
         assert_eq!(update(c), [false; 5]);
         assert_eq!((api.fmi3EnterContinuousTimeMode)(c), OK);
         // Bad states are refused, the old ones kept.

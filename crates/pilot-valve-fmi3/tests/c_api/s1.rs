@@ -66,9 +66,10 @@ fn s1_held_is_the_fmi2_run_bit_for_bit() {
             assert_eq!(a[i].to_bits(), b[i].to_bits(), "step {k}, state {i}");
         }
     }
-    // Regression pin: 109.26 bar is the model's own S1 figure (docs/model.md 9: Radau5 of the same
-    // equations), it catches a change, not a wrong equation (docs/CLAIMS.md, regression pins).
-    // The settled relief pressure before the DCV reopens (docs/model.md 9: 109.26 bar).
-    let p = three[899][0] / 1e5;
-    assert!((p - 109.26).abs() < 0.55, "P(0.9 s) = {p} bar");
+    // Regression pin: the model's own S1 figure (tests/pinned/s1_default.json: Radau5 of the
+    // same equations), it catches a change, not a wrong equation (docs/CLAIMS.md).
+    // The settled relief pressure before the DCV reopens, within 0.5 %.
+    let pin = valve::scenario::pinned_s1().P;
+    let p = three[899][0];
+    assert!((p - pin).abs() < 0.005 * pin, "P(0.9 s) = {} bar", p / 1e5);
 }

@@ -359,7 +359,8 @@ impl Fuzz {
                     };
                     let b = fmi3Boolean(self.rng.pick(&[0u8, 1, 7]));
                     status = (api.fmi3SetBoolean)(c, &vr, 1, &b, 1);
-                    expect = if vr != md::VR_steady_init || !matches!(sh.s, S::Inst | S::Init) {
+                    let flag = vr == md::VR_steady_init || vr == md::VR_set_by_screw;
+                    expect = if !flag || !matches!(sh.s, S::Inst | S::Init) {
                         Expect::Error
                     } else {
                         Expect::Ok

@@ -2,7 +2,7 @@
 //! rising then falling, and the figures a data sheet quotes from it.
 #![allow(non_snake_case)]
 
-use super::equilibrium::{self, Branch, EquilibriumError};
+use super::equilibrium::{self, Branch, EquilibriumError, SetBy};
 use crate::model::{self, idx, Outputs, Params, State};
 
 /// A lift above which a stage counts as open [m].
@@ -30,7 +30,7 @@ impl OperatingPoint {
 /// The characteristic at one setting.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Characteristic {
-    /// Setting `ky yo / aP0` [Pa].
+    /// Set pressure `p_set` [Pa] (at the valve's `Q_set`, rising branch).
     pub setting: f64,
     /// Pilot precompression for it [m].
     pub yo: f64,
@@ -46,15 +46,26 @@ pub struct Characteristic {
     pub opening: Option<(f64, f64)>,
 }
 
-/// The characteristic of `p` at `setting` [Pa] (its `yo` replaced) over `flows`
-/// [m3/s], ascending: the rising branch from the lowest flow up, the falling
-/// branch from the highest flow (starting at the rising state there) down.
+/// The characteristic of `p` at the set pressure `setting` [Pa] (its `yo`
+/// replaced) over `flows` [m3/s], ascending: the rising branch from the lowest
+/// flow up, the falling branch from the highest flow (starting at the rising
+/// state there) down.
 pub fn characteristic(
     p: &Params,
     setting: f64,
     flows: &[f64],
 ) -> Result<Characteristic, crate::model::ParamError> {
-    let yo = equilibrium::yo_for_setting(p.values(), setting);
+    characteristic_by(p, SetBy::Pressure, setting, flows)
+}
+
+/// [`characteristic`] with the setting read as `by` says.
+pub fn characteristic_by(
+    p: &Params,
+    by: SetBy,
+    setting: f64,
+    flows: &[f64],
+) -> Result<Characteristic, crate::model::ParamError> {
+    let yo = by.yo(p.values(), setting)?;
     let ps = p.with_yo(yo)?;
     let mut failures = Vec::new();
     let mut collect = |branch, results: Vec<Result<State, EquilibriumError>>, qs: &[f64]| {

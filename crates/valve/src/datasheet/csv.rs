@@ -206,13 +206,13 @@ pub fn figures(sheet: &DataSheet, w: &mut dyn Write) -> std::io::Result<()> {
     row(
         "yo_at_setting_min",
         None,
-        yo_for_setting(v, 50.0 * BAR) * 1e3,
+        yo_for_setting(v, 50.0 * BAR).map_or(f64::NAN, |yo| yo * 1e3),
         "mm",
     )?;
     row(
         "yo_at_setting_max",
         None,
-        yo_for_setting(v, 315.0 * BAR) * 1e3,
+        yo_for_setting(v, 315.0 * BAR).map_or(f64::NAN, |yo| yo * 1e3),
         "mm",
     )?;
     for c in &sheet.characteristics {

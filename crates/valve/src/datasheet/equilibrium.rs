@@ -13,7 +13,7 @@
 //! flow step Newton cannot take is halved until it can.
 #![allow(non_snake_case)]
 
-use crate::model::{self, idx, Inputs, ParamValues, Params, State};
+use crate::model::{self, idx, Inputs, ParamError, ParamValues, Params, State};
 use nalgebra::{SMatrix, SVector};
 use std::fmt;
 
@@ -90,16 +90,44 @@ pub fn inputs(Qp: f64) -> Inputs {
     }
 }
 
-/// The precompression `yo` [m] that gives the setting `ky yo / aP0 + Pt` [Pa] (`Pt` = 0).
-#[must_use]
-pub fn yo_for_setting(p: &ParamValues, setting: f64) -> f64 {
-    let aP0 = std::f64::consts::PI * p.dp * p.dp / 4.0;
-    setting * aP0 / p.ky
+/// How a data-sheet setting [Pa] sets the pilot precompression `yo`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetBy {
+    /// The setting is the set pressure `p_set` at the valve's `Q_set` (rising
+    /// branch): the definition of the data sheet and of the FMU.
+    Pressure,
+    /// The setting is the static pilot balance `ky yo / aP0`: how the screw-set
+    /// reference case (the first parameter set) and the paper's precompression
+    /// studies are stated.
+    PilotBalance,
 }
 
-/// The setting `ky yo / aP0` [Pa] of `p` (tank at 0 Pa).
+impl SetBy {
+    /// The precompression [m] for `setting` [Pa] with the other parameters of `p`.
+    pub fn yo(self, p: &ParamValues, setting: f64) -> Result<f64, ParamError> {
+        match self {
+            SetBy::Pressure => yo_for_setting(p, setting),
+            SetBy::PilotBalance => {
+                let aP0 = std::f64::consts::PI * p.dp * p.dp / 4.0;
+                Ok(setting * aP0 / p.ky)
+            }
+        }
+    }
+}
+
+/// The precompression `yo` [m] that sets `p` to the set pressure `setting` [Pa] at
+/// its `Q_set` (the rising branch, [`super::set_pressure`]); an unreachable setting
+/// is the error, naming the range.
+pub fn yo_for_setting(p: &ParamValues, setting: f64) -> Result<f64, ParamError> {
+    super::set_pressure::solve_for(p, setting, p.Q_set)
+        .map(|s| s.yo)
+        .map_err(ParamError::from)
+}
+
+/// The static pilot balance `ky yo / aP0` [Pa] of `p` (tank at 0 Pa): where the
+/// pilot cracks if no flow force acted, the first guess of a steady state.
 #[must_use]
-pub fn setting_of(p: &ParamValues) -> f64 {
+pub fn pilot_balance(p: &ParamValues) -> f64 {
     let aP0 = std::f64::consts::PI * p.dp * p.dp / 4.0;
     p.ky * p.yo / aP0
 }
@@ -245,7 +273,7 @@ pub fn residual_norm(p: &Params, Qp: f64, branch: Branch, x: &State) -> f64 {
 /// from the valve just cracked at its setting, else from the model's steady
 /// initialisation (Newton and pseudo-transient continuation from rest).
 pub fn first(p: &Params, Qp: f64, branch: Branch) -> Result<State, EquilibriumError> {
-    let s = setting_of(p.values());
+    let s = pilot_balance(p.values());
     let cracked = State::from([s, s, s, 0.0, 0.0, 1e-6, 0.0]);
     if let Ok(x) = solve(p, Qp, branch, &cracked) {
         return Ok(x);

@@ -43,7 +43,7 @@ mod units;
 pub use characteristic::{Characteristic, OperatingPoint};
 pub use cli::{candidate_table, print_search, print_sheet};
 pub use dynamics::Transient;
-pub use equilibrium::Branch;
+pub use equilibrium::{Branch, SetBy};
 pub use nonlinear::NonlinearCheck;
 pub use sheet::{compute, Config, DataSheet};
 pub use stability::{Mode, StabilityPoint};

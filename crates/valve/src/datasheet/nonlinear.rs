@@ -5,7 +5,7 @@
 //! whose amplitude is measured over the last 20 ms.
 #![allow(non_snake_case)]
 
-use super::equilibrium::{self, Branch};
+use super::equilibrium::{self, Branch, SetBy};
 use crate::model::{idx, Params, State};
 use crate::simulator::ValveSim;
 
@@ -47,9 +47,13 @@ pub struct NonlinearCheck {
 /// state is found or the integration fails.
 #[must_use]
 pub fn check(p: &Params, setting: f64, Qp: f64) -> Option<NonlinearCheck> {
-    let ps = p
-        .with_yo(equilibrium::yo_for_setting(p.values(), setting))
-        .ok()?;
+    check_by(p, SetBy::Pressure, setting, Qp)
+}
+
+/// [`check`] with the setting read as `by` says.
+#[must_use]
+pub fn check_by(p: &Params, by: SetBy, setting: f64, Qp: f64) -> Option<NonlinearCheck> {
+    let ps = p.with_yo(by.yo(p.values(), setting).ok()?).ok()?;
     let x_eq = steady_at(&ps, Qp)?;
     check_from(&ps, setting, Qp, &x_eq)
 }

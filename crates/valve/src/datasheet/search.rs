@@ -91,7 +91,11 @@ pub fn decode(base: &ParamValues, u: &[f64; DIM]) -> ParamValues {
     v.kx = get("preload") * As / v.xoo;
     let aP0 = PI * v.dp * v.dp / 4.0;
     v.ky = 315.0 * BAR * aP0 / get("yo315");
-    v.yo = targets::SETTING * aP0 / v.ky;
+    // The default set pressure; the static pilot balance where the candidate cannot reach it
+    // (the judge's T1/T6 then fail).
+    v.p_set = targets::SETTING;
+    v.yo = super::set_pressure::solve(&v).map_or(targets::SETTING * aP0 / v.ky, |s| s.yo);
+    v.yo_screw = v.yo;
     v.a1 = PI * v.Ds * get("clearance");
     v
 }

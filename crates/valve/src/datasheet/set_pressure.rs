@@ -67,6 +67,24 @@ impl fmt::Display for SetError {
 
 impl std::error::Error for SetError {}
 
+impl From<SetError> for crate::model::ParamError {
+    fn from(e: SetError) -> Self {
+        crate::model::ParamError {
+            name: "p_set".to_string(),
+            value: e.p_set,
+            reason: e.to_string(),
+        }
+    }
+}
+
+/// The set pressure of the valve `p` as it is (its own `yo`, whatever route set
+/// it): `P` at its `Q_set` on the rising branch [Pa]; `None` where no steady
+/// state is found.
+#[must_use]
+pub fn p_set_of(p: &Params) -> Option<f64> {
+    rising_state(p, p.Q_set, None).map(|x| x[idx::P])
+}
+
 /// The rising steady state of `p` (its own `yo`) at the flow `Q` [m3/s], from
 /// `guess` where given and else from scratch.
 pub fn rising_state(p: &Params, Q: f64, guess: Option<&State>) -> Option<State> {

@@ -1,12 +1,13 @@
 //! The whole data sheet of a parameter set, computed on scoped threads.
 #![allow(non_snake_case)]
 
-use super::characteristic::{characteristic, Characteristic};
+use super::characteristic::{characteristic_by, Characteristic};
 use super::dynamics::{transient, Scenario, Transient};
-use super::equilibrium::setting_of;
-use super::nonlinear::{check, NonlinearCheck};
+use super::equilibrium::SetBy;
+use super::nonlinear::{check_by, NonlinearCheck};
 use super::parallel;
-use super::stability::{row, StabilityPoint};
+use super::set_pressure::p_set_of;
+use super::stability::{row_by, StabilityPoint};
 use super::units::{BAR, LPM};
 use crate::model::Params;
 use std::time::{Duration, Instant};
@@ -34,6 +35,9 @@ pub struct Config {
     pub s3: bool,
     /// Worker threads.
     pub threads: usize,
+    /// What a setting is: the set pressure `p_set` (the sheet's definition), or the
+    /// static pilot balance (the screw-set reference case).
+    pub set_by: SetBy,
 }
 
 /// `a, a + step, ..., b` (b included) scaled by `unit`.
@@ -66,6 +70,7 @@ impl Default for Config {
             dyn_end: 1.5,
             s3: true,
             threads: parallel::default_threads(),
+            set_by: SetBy::Pressure,
         }
     }
 }
@@ -100,7 +105,9 @@ impl Config {
 pub struct DataSheet {
     /// The parameters (their own `yo` is the default setting).
     pub params: Params,
-    /// The default setting `ky yo / aP0` [Pa].
+    /// The setting of the parameters as they are (their own `yo`), as `config.set_by`
+    /// reads it: the set pressure (`P` at their `Q_set` on the rising branch) or
+    /// the pilot balance [Pa].
     pub setting: f64,
     /// p-Q characteristics, one per setting of the config.
     pub characteristics: Vec<Characteristic>,
@@ -145,13 +152,16 @@ pub fn compute(p: &Params, cfg: &Config) -> DataSheet {
     jobs.extend(cfg.pq_settings.iter().map(|&s| Job::Pq(s)));
     let done = parallel::map(&jobs, cfg.threads, |job| match *job {
         Job::Dyn(sc) => Done::Dyn(transient(p, sc, cfg.dyn_dt, cfg.dyn_end)),
-        Job::Pq(s) => Done::Pq(characteristic(p, s, &cfg.pq_flows).ok()),
-        Job::T3(s) => Done::Rows(row(p, s, &cfg.t3_flows).unwrap_or_default()),
-        Job::Map(s) => Done::Rows(row(p, s, &cfg.map_flows).unwrap_or_default()),
+        Job::Pq(s) => Done::Pq(characteristic_by(p, cfg.set_by, s, &cfg.pq_flows).ok()),
+        Job::T3(s) => Done::Rows(row_by(p, cfg.set_by, s, &cfg.t3_flows).unwrap_or_default()),
+        Job::Map(s) => Done::Rows(row_by(p, cfg.set_by, s, &cfg.map_flows).unwrap_or_default()),
     });
     let mut sheet = DataSheet {
         params: *p,
-        setting: setting_of(p.values()),
+        setting: match cfg.set_by {
+            SetBy::Pressure => p_set_of(p).unwrap_or(f64::NAN),
+            SetBy::PilotBalance => super::equilibrium::pilot_balance(p.values()),
+        },
         characteristics: Vec::new(),
         t3: Vec::new(),
         map: Vec::new(),
@@ -184,7 +194,7 @@ pub fn compute(p: &Params, cfg: &Config) -> DataSheet {
             .take(cfg.nonlinear_worst)
             .map(|s| (s.setting, s.Qp)),
     );
-    sheet.nonlinear = parallel::map(&points, cfg.threads, |&(s, q)| check(p, s, q))
+    sheet.nonlinear = parallel::map(&points, cfg.threads, |&(s, q)| check_by(p, cfg.set_by, s, q))
         .into_iter()
         .flatten()
         .collect();

@@ -8,7 +8,7 @@
 //! piston free); each on both the rising and the falling steady state.
 #![allow(non_snake_case)]
 
-use super::equilibrium::{self, Branch};
+use super::equilibrium::{self, Branch, SetBy};
 use crate::model::{self, ParamError, Params, State, N_STATES};
 use crate::simulator::NOMINAL;
 use nalgebra::{Complex, SMatrix};
@@ -123,7 +123,17 @@ impl StabilityPoint {
 /// both branches walked by continuation, each state judged with and without
 /// friction.
 pub fn row(p: &Params, setting: f64, flows: &[f64]) -> Result<Vec<StabilityPoint>, ParamError> {
-    let ps = p.with_yo(equilibrium::yo_for_setting(p.values(), setting))?;
+    row_by(p, SetBy::Pressure, setting, flows)
+}
+
+/// [`row`] with the setting read as `by` says.
+pub fn row_by(
+    p: &Params,
+    by: SetBy,
+    setting: f64,
+    flows: &[f64],
+) -> Result<Vec<StabilityPoint>, ParamError> {
+    let ps = p.with_yo(by.yo(p.values(), setting)?)?;
     let free = frictionless(&ps)?;
     let rising = equilibrium::along(&ps, flows, Branch::Rising, None);
     let down: Vec<f64> = flows.iter().rev().copied().collect();

@@ -9,6 +9,11 @@ use super::units::{bar, lpm, BAR};
 use crate::model::idx;
 use std::fmt::Write as _;
 
+/// A precompression in mm, or why there is none.
+fn mm_or_unreachable(yo: Result<f64, crate::model::ParamError>) -> String {
+    yo.map_or_else(|_| "unreachable".into(), |yo| format!("{:.3}", yo * 1e3))
+}
+
 impl DataSheet {
     /// The figures as text, in display units.
     #[must_use]
@@ -17,11 +22,12 @@ impl DataSheet {
         let v = self.params.values();
         let _ = writeln!(
             s,
-            "default setting {:.1} bar (yo = {:.3} mm); settings 50 / 315 bar need yo = {:.3} / {:.3} mm",
+            "default set pressure {:.2} bar at {:.1} L/min (yo = {:.3} mm); p_set 50 / 315 bar need yo = {} / {} mm",
             bar(self.setting),
+            v.Q_set * 60_000.0,
             v.yo * 1e3,
-            yo_for_setting(v, 50.0 * BAR) * 1e3,
-            yo_for_setting(v, 315.0 * BAR) * 1e3
+            mm_or_unreachable(yo_for_setting(v, 50.0 * BAR)),
+            mm_or_unreachable(yo_for_setting(v, 315.0 * BAR))
         );
         let _ = writeln!(
             s,

@@ -281,7 +281,7 @@ pub fn judge(sheet: &DataSheet) -> Targets {
         });
     };
     // T1
-    let yo315 = super::equilibrium::yo_for_setting(v, 315.0 * BAR);
+    let yo315 = super::equilibrium::yo_for_setting(v, 315.0 * BAR).unwrap_or(f64::INFINITY);
     push(
         "T1 yo at 315 bar",
         1.0 - yo315 / YO_MAX,

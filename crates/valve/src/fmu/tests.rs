@@ -513,7 +513,7 @@ fn fixed_parameters_are_refused_after_initialisation_but_the_setting_is_tunable(
 /// a copy): the pair is checked as a pair, not value by value.
 #[test]
 fn the_set_pressure_pair_is_checked_as_a_pair() {
-    let mut v = running();
+    let v = running();
     // 20 bar at 1 L/min is below the reachable range alone (9.4 bar at yo = 0 is
     // the floor only at 1 L/min); at 60 L/min it is reachable.
     let vr = [md::VR_p_set, md::VR_Q_set];

@@ -14,6 +14,37 @@ pub const Y_CRACK: f64 = 1e-6;
 /// point of S2: 1 % of the rated flow.
 pub const CRACK_FRACTION: f64 = 0.01;
 
+/// The default valve's S1 figures that the tests pin, from `tests/pinned/s1_default.json`
+/// (the one place they are written; the Python tests read the same file): the
+/// project's model integrated by Radau5 at rtol 1e-9, rounded. Regression pins: they
+/// catch a change of the results, not a wrong equation (the independent checks are
+/// the closed forms, the term tests and the Python oracle).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Deserialize)]
+pub struct PinnedS1 {
+    /// P just before the DCV closes [Pa].
+    pub p_open: f64,
+    /// Peak P after the closure [Pa] and its time [s].
+    pub p_peak: f64,
+    pub t_peak: f64,
+    /// 2 % settling time [s].
+    pub t_settle: f64,
+    /// Relieving at 0.9 s: P, P1, P2 [Pa], x, y [m].
+    pub P: f64,
+    pub P1: f64,
+    pub P2: f64,
+    pub x: f64,
+    pub y: f64,
+}
+
+/// The text of `tests/pinned/s1_default.json`.
+pub const PINNED_S1_JSON: &str = include_str!("../../../../tests/pinned/s1_default.json");
+
+/// [`PinnedS1`] read from [`PINNED_S1_JSON`].
+#[must_use]
+pub fn pinned_s1() -> PinnedS1 {
+    serde_json::from_str(PINNED_S1_JSON).expect("tests/pinned/s1_default.json is valid")
+}
+
 /// Figures of S1 (or S3), SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct S1Figures {

@@ -10,7 +10,7 @@
 #![allow(non_snake_case)]
 
 mod figures;
-pub use figures::{s1_figures, s2_figures, S1Figures, S2Figures};
+pub use figures::{pinned_s1, s1_figures, s2_figures, PinnedS1, S1Figures, S2Figures, PINNED_S1_JSON};
 
 use crate::model::{Inputs, Outputs, Params, State};
 use crate::simulator::ValveSim;

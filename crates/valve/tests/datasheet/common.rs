@@ -3,7 +3,7 @@
 
 use super::candidate::{candidate, first_set};
 use std::sync::OnceLock;
-use valve::datasheet::{compute, Config, DataSheet};
+use valve::datasheet::{compute, Config, DataSheet, SetBy};
 use valve::model::Params;
 
 /// The full data sheet of [`candidate`].
@@ -17,9 +17,11 @@ pub fn sheet() -> &'static DataSheet {
 pub fn first_sheet() -> &'static DataSheet {
     static S: OnceLock<DataSheet> = OnceLock::new();
     S.get_or_init(|| {
+        // The first set is a screw-set reference case: its settings are pilot balances.
         let cfg = Config {
             map_settings: Vec::new(),
             map_flows: Vec::new(),
+            set_by: SetBy::PilotBalance,
             ..Config::default()
         };
         compute(&Params::new(first_set()).expect("valid"), &cfg)

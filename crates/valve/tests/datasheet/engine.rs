@@ -29,8 +29,9 @@ fn any_parameter_set_its_own_yo_the_default_setting() {
         ..candidate()
     };
     let s = compute(&Params::new(v).expect("valid"), &Config::screening());
-    let aP0 = std::f64::consts::PI * v.dp * v.dp / 4.0;
-    assert!((s.setting - v.ky * 3e-3 / aP0).abs() < 1e-6);
+    // Its set pressure is the one that solves back to its yo.
+    let back = valve::datasheet::set_pressure::solve_for(&v, s.setting, v.Q_set).expect("reachable");
+    assert!((back.yo / 3e-3 - 1.0).abs() < 1e-9, "yo {} from p_set {}", back.yo, s.setting);
     // The p-Q settings are those of the config, whatever yo is.
     let settings: Vec<f64> = s
         .characteristics

@@ -61,7 +61,7 @@ fn the_readme_data_sheet_table_is_the_computed_data_sheet() {
         .map(|&b| 100.0 * at(b).override_())
         .collect();
     ovr.extend(settings);
-    check("override 1 -> 120 L/min", &ovr);
+    check("override: P(120 L/min) - p_set", &ovr);
 
     let p = s.t3_worst().expect("stability grid");
     let w = p.worst().expect("a mode");
@@ -83,8 +83,14 @@ fn the_readme_data_sheet_table_is_the_computed_data_sheet() {
             t1.p_peak / BAR,
             100.0 * t1.overshoot,
             2.0,
-            t1.settle_after_shut * 1e3,
+            t1.settle_after_shut.abs() * 1e3,
         ],
+    );
+    // Settled before the closing ramp ends reads "before", after it "after".
+    let word = if t1.settle_after_shut < 0.0 { "before the DCV" } else { "after the DCV" };
+    assert!(
+        README.lines().any(|l| l.starts_with("| S1 (30 L/min") && l.contains(word)),
+        "README's S1 row should say {word:?}"
     );
     let t3 = s.s3.as_ref().expect("S3 computed").as_ref().expect("S3");
     assert!(

@@ -7,7 +7,7 @@ use super::common::{first_sheet, sheet, BAR, LPM};
 use super::ringing;
 use super::statics;
 use nalgebra::Complex;
-use valve::datasheet::equilibrium::{self, yo_for_setting};
+use valve::datasheet::equilibrium::{self, SetBy};
 use valve::datasheet::stability::{self, Mode};
 use valve::datasheet::{nonlinear, StabilityPoint};
 use valve::model::{self, idx, ParamValues, Params, State};
@@ -29,10 +29,25 @@ fn grid_point(pts: &[StabilityPoint], setting: f64, q: f64) -> &StabilityPoint {
 /// against the ringing of the model displaced along that mode by `rel` (of the
 /// state's scale). Returns the engine's mode, or `None` (and says so) if that
 /// is damped so strongly (zeta > 0.25) that it rings too few cycles above the
+/// The precompression of `v0` at `setting` [Pa]: the first set is screw-set (its
+/// settings are pilot balances), the others are set by their set pressure.
+fn yo_at(v0: &ParamValues, setting: f64) -> f64 {
+    by_of(v0).yo(v0, setting).expect("a reachable setting")
+}
+
+/// What a setting of `v0` is (see [`yo_at`]).
+fn by_of(v0: &ParamValues) -> SetBy {
+    if *v0 == first_set() {
+        SetBy::PilotBalance
+    } else {
+        SetBy::Pressure
+    }
+}
+
 /// integrator's noise to be measured to 0.2 %.
 fn check_ringing(v0: &ParamValues, setting: f64, q: f64, rel: f64) -> Option<Mode> {
     let v = ParamValues {
-        yo: yo_for_setting(v0, setting),
+        yo: yo_at(v0, setting),
         ..*v0
     };
     let p = Params::new(v).expect("valid");
@@ -219,7 +234,7 @@ fn limit_cycle_amplitude_matches_a_run_from_another_start() {
         .expect("checked point");
     assert!(!c.decayed, "the first set's pilot mode is unstable there");
     let v = ParamValues {
-        yo: yo_for_setting(&first_set(), setting),
+        yo: yo_at(&first_set(), setting),
         ..first_set()
     };
     let p = Params::new(v).expect("valid");
@@ -261,11 +276,11 @@ fn nonlinear_check_is_a_1_percent_perturbation_over_0_2_s() {
         (first_set(), 200.0 * BAR, 60.0 * LPM),
     ] {
         let v = ParamValues {
-            yo: yo_for_setting(&v0, setting),
+            yo: yo_at(&v0, setting),
             ..v0
         };
         let p = Params::new(v).expect("valid");
-        let c = nonlinear::check(&p, setting, q).expect("check");
+        let c = nonlinear::check_by(&p, by_of(&v0), setting, q).expect("check");
         let x = steady(&v, q);
         let mut x0 = x;
         for i in [idx::P, idx::P1, idx::P2] {
@@ -304,7 +319,10 @@ fn nonlinear_check_is_a_1_percent_perturbation_over_0_2_s() {
 fn first_set_settles_at_2_mm_and_cycles_from_2_5_mm_at_30_lpm() {
     let p = Params::new(first_set()).expect("valid");
     let setting = |yo: f64| p.ky * yo / p.aP0();
-    let zeta = |yo: f64| stability::row(&p, setting(yo), &[30.0 * LPM]).expect("row")[0].zeta();
+    let by = SetBy::PilotBalance;
+    let zeta = |yo: f64| {
+        stability::row_by(&p, by, setting(yo), &[30.0 * LPM]).expect("row")[0].zeta()
+    };
     let (z2, z25, z3) = (zeta(2.0e-3), zeta(2.5e-3), zeta(3.0e-3));
     // Where the damping ratio crosses zero, by bisection on yo.
     let (mut lo, mut hi) = (2.0e-3, 2.5e-3);
@@ -322,7 +340,7 @@ fn first_set_settles_at_2_mm_and_cycles_from_2_5_mm_at_30_lpm() {
     );
     assert!(z2 > 0.0 && z25 < 0.0 && z3 < 0.0);
     for (yo, settles) in [(2.0e-3, true), (2.5e-3, false), (3.0e-3, false)] {
-        let c = nonlinear::check(&p, setting(yo), 30.0 * LPM).expect("check");
+        let c = nonlinear::check_by(&p, by, setting(yo), 30.0 * LPM).expect("check");
         println!("yo {} mm: {c:?}", yo * 1e3);
         assert_eq!(c.decayed, settles, "yo = {yo}");
     }

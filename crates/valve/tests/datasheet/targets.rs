@@ -12,8 +12,8 @@ use valve::model::idx;
 fn t1_settings_50_to_315_bar_within_10_mm_of_screw() {
     let v = candidate();
     let (lo, hi) = (
-        yo_for_setting(&v, 50.0 * BAR),
-        yo_for_setting(&v, 315.0 * BAR),
+        yo_for_setting(&v, 50.0 * BAR).expect("50 bar reachable"),
+        yo_for_setting(&v, 315.0 * BAR).expect("315 bar reachable"),
     );
     println!("yo for 50 / 315 bar: {:.3} / {:.3} mm", lo * 1e3, hi * 1e3);
     assert!(lo >= 0.0 && hi <= 10e-3);
@@ -129,8 +129,10 @@ fn t5_overshoot_at_most_20_percent_and_settled_within_30_ms() {
 #[test]
 fn t6_default_setting_is_100_bar_and_the_default_run_relieves_a_little_above() {
     let v = candidate();
-    let setting = v.ky * v.yo / (PI * v.dp * v.dp / 4.0);
-    assert!((setting / BAR - 100.0).abs() < 0.01, "setting {setting}");
+    // The default set pressure, and the default yo is the one that gives it.
+    assert_eq!(v.p_set, 100.0 * BAR);
+    let setting = sheet().setting;
+    assert!((setting / BAR - 100.0).abs() < 1e-6, "set pressure {setting}");
     let t = sheet().s1.as_ref().expect("S1 runs");
     println!("S1 relieves at {:.2} bar", t.p_steady / BAR);
     assert!(t.p_steady > setting && t.p_steady < 1.10 * setting);

@@ -5,7 +5,7 @@
 #![allow(non_snake_case)]
 
 use fmi_core::{FmiModel, Phase};
-use valve::fmu::md::{self, VR_av, VR_x, VR_y, VR_yo, VR_P, VR_P1, VR_P2};
+use valve::fmu::md::{self, VR_av, VR_p_set, VR_x, VR_y, VR_yo, VR_P, VR_P1, VR_P2};
 use valve::fmu::Valve;
 use valve::model::{Inputs, Params};
 use valve::scenario::{self, InputMode, RunSpec};
@@ -69,11 +69,11 @@ fn default_experiment_relieves_at_the_relief_pressure() {
         v.get_real(VR_x).unwrap() * 1e3,
         v.get_real(VR_y).unwrap() * 1e3
     );
-    // Regression pin: 109.26 bar is the model's own S1 figure (docs/model.md 9: Radau5 of the same
-    // equations), it catches a change, not a wrong equation (docs/CLAIMS.md, regression pins).
-    // docs/model.md 9: the default valve relieves 30 L/min at 109.26 bar.
+    // Regression pin: the model's own S1 figure (tests/pinned/s1_default.json: Radau5 of the
+    // same equations), it catches a change, not a wrong equation (docs/CLAIMS.md).
+    let pin = scenario::pinned_s1().P;
     assert!(
-        (P - 109.26 * BAR).abs() < 0.005 * 109.26 * BAR,
+        (P - pin).abs() < 0.005 * pin,
         "P = {} bar",
         P / BAR
     );
@@ -114,11 +114,12 @@ fn s1_through_the_fmu_equals_the_scenario_runner() {
         at(0.9) / BAR,
         at(1.5) / BAR
     );
-    // Regression pin: 109.26 bar is the model's own S1 figure (docs/model.md 9: Radau5 of the same
-    // equations), it catches a change, not a wrong equation (docs/CLAIMS.md, regression pins).
+    // Regression pin: the model's own S1 figure (tests/pinned/s1_default.json: Radau5 of the
+    // same equations), it catches a change, not a wrong equation (docs/CLAIMS.md).
     // 7.07 bar: held by its closed form in tests/scenarios/figures.rs.
+    let pin = scenario::pinned_s1().P;
     assert!((at(0.09) - 7.07 * BAR).abs() < 0.01 * 7.07 * BAR);
-    assert!((at(0.9) - 109.26 * BAR).abs() < 0.005 * 109.26 * BAR);
+    assert!((at(0.9) - pin).abs() < 0.005 * pin);
     assert!((at(1.5) - 7.07 * BAR).abs() < 0.01 * 7.07 * BAR);
     assert!(peak > at(0.9), "no overshoot after the closure");
 }
@@ -138,45 +139,42 @@ fn s3_steps_agree_across_communication_steps() {
 }
 
 #[test]
-fn yo_tuned_during_the_run_moves_the_set_pressure() {
+fn p_set_tuned_during_the_run_moves_the_relief_pressure() {
     let settle = |v: &mut Valve, from: f64, to: f64| {
         let h = 1e-3;
         for k in 0..((to - from) / h).round() as usize {
             v.do_step(from + k as f64 * h, h).unwrap();
         }
     };
-    // From the default setting (100 bar) to twice its yo (200 bar): the static
-    // pilot balance ky yo / aP0 moves by 100 bar; flow forces change it by a few bar.
-    let p = Params::default();
-    let yo2 = 2.0 * p.yo;
-    let shift = p.ky * (yo2 - p.yo) / p.aP0();
+    // From the default set pressure (100 bar at 1 L/min) to 200 bar: relieving 30 L/min
+    // the pressure moves by the 100 bar of the setting, give or take the change of
+    // the override between the two settings (under 1 % of the setting, T2).
     let mut v = instance(&[]);
     v.enter_initialization().unwrap();
     v.exit_initialization().unwrap();
     settle(&mut v, 0.0, 0.5);
     let p_default = v.get_real(VR_P).unwrap();
-    v.set_real(VR_yo, yo2, Phase::Running).unwrap();
+    v.set_real(VR_p_set, 200e5, Phase::Running).unwrap();
     settle(&mut v, 0.5, 1.0);
     let p_tuned = v.get_real(VR_P).unwrap();
-    // Reference: the doubled yo from the start.
-    let mut w = instance(&[(VR_yo, yo2)]);
+    // Reference: 200 bar from the start.
+    let mut w = instance(&[(VR_p_set, 200e5)]);
     w.enter_initialization().unwrap();
     w.exit_initialization().unwrap();
     settle(&mut w, 0.0, 0.5);
     let p_ref = w.get_real(VR_P).unwrap();
     println!(
-        "P: default yo {:.3} bar, tuned to {:.4} mm {:.3} bar, from the start {:.3} bar (static shift {:.1} bar)",
+        "P: p_set 100 bar {:.3} bar, tuned to 200 bar (yo = {:.4} mm) {:.3} bar, from the start {:.3} bar",
         p_default / BAR,
-        yo2 * 1e3,
+        v.get_real(VR_yo).unwrap() * 1e3,
         p_tuned / BAR,
         p_ref / BAR,
-        shift / BAR
     );
+    let shift = 100.0 * BAR;
     assert!(
-        (p_tuned - p_default - shift).abs() < 0.1 * shift,
-        "the set pressure moved by {} bar, the pilot balance says {} bar",
+        (p_tuned - p_default - shift).abs() < 0.03 * shift,
+        "the relief pressure moved by {} bar for a 100 bar change of p_set",
         (p_tuned - p_default) / BAR,
-        shift / BAR
     );
     assert!(
         (p_tuned - p_ref).abs() < 0.001 * p_ref,

@@ -44,7 +44,7 @@ fn defaults_are_valid_and_are_the_documented_values() {
         ("beta", 0.5235987755982988),
         ("my", 2.5e-3),
         ("ky", 46000.0),
-        ("yo", 2.7318e-3),
+        ("yo", 2.5089317247236715e-3),
         ("ymax", 1e-3),
         ("Cdp", 0.62),
         ("Cc2", 0.64),
@@ -58,8 +58,11 @@ fn defaults_are_valid_and_are_the_documented_values() {
         ("dptr", 1e4),
         ("kc", 1e8),
         ("zc", 1.0),
+        ("p_set", 100e5),
+        ("Q_set", 1.0 / 60_000.0),
+        ("yo_screw", 2.5089317247236715e-3),
     ];
-    assert_eq!(expected.len(), 39);
+    assert_eq!(expected.len(), 42);
     for (i, (name, value)) in expected.iter().enumerate() {
         assert_eq!(PARAM_SPECS[i].name, *name, "table order");
         assert_eq!(v.get(name), Some(*value), "{name}");
@@ -87,11 +90,17 @@ fn specs_are_consistent_with_defaults() {
         "N.s/m",
         "m3",
         "m3/(s.Pa)",
+        "m3/s",
     ];
     for (i, s) in PARAM_SPECS.iter().enumerate() {
         assert_eq!(v.get(s.name), Some(s.default), "{}", s.name);
         assert!(units.contains(&s.unit), "{}: unit {}", s.name, s.unit);
-        assert_eq!(s.tunable(), s.name == "yo", "{}", s.name);
+        assert_eq!(
+            s.tunable(),
+            ["p_set", "Q_set", "yo_screw"].contains(&s.name),
+            "{}",
+            s.name
+        );
         assert!(!s.description.is_empty());
         assert!(
             PARAM_SPECS[..i].iter().all(|o| o.name != s.name),

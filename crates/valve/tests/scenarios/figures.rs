@@ -40,17 +40,18 @@ fn s1_figures_of_the_defaults_match_the_documented_ones() {
     // (`dcv_open_pressure_is_the_closed_form_orifice_balance` below), the first set's
     // figures from an independent solution (next test), the term-level tests of
     // tests/model and the Python oracle of docs/model.md's equations.
-    near("P open [Pa]", f.p_open, 7.071e5, 0.001);
-    near("P end [Pa]", f.p_end, 7.071e5, 0.001);
-    near("P steady [Pa]", f.P, 109.26e5, 0.001);
-    near("P1 steady [Pa]", f.P1, 103.66e5, 0.001);
-    near("P2 steady [Pa]", f.P2, 103.42e5, 0.001);
-    near("x steady [m]", f.x, 0.1235e-3, 0.01);
-    near("y steady [m]", f.y, 0.0253e-3, 0.01);
-    near("peak P [Pa]", f.p_peak, 127.7e5, 0.001);
-    assert!((f.t_peak - 0.1183).abs() <= 2e-4, "peak at {} s", f.t_peak);
+    let pin = scenario::pinned_s1();
+    near("P open [Pa]", f.p_open, pin.p_open, 0.001);
+    near("P end [Pa]", f.p_end, pin.p_open, 0.001);
+    near("P steady [Pa]", f.P, pin.P, 0.001);
+    near("P1 steady [Pa]", f.P1, pin.P1, 0.001);
+    near("P2 steady [Pa]", f.P2, pin.P2, 0.001);
+    near("x steady [m]", f.x, pin.x, 0.01);
+    near("y steady [m]", f.y, pin.y, 0.01);
+    near("peak P [Pa]", f.p_peak, pin.p_peak, 0.001);
+    assert!((f.t_peak - pin.t_peak).abs() <= 2e-4, "peak at {} s", f.t_peak);
     assert!(
-        (f.t_settle - 0.1214).abs() <= 2e-4,
+        (f.t_settle - pin.t_settle).abs() <= 2e-4,
         "2 % settling at {} s",
         f.t_settle
     );
