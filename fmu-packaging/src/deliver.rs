@@ -93,7 +93,7 @@ pub fn finish(
         s.stop,
         s.settings
             .iter()
-            .map(|x| format!("{} bar (yo = {:.4} mm)", x.bar, x.yo * 1e3))
+            .map(|x| format!("p_set = {} bar", x.bar))
             .collect::<Vec<_>>()
             .join(", ")
     ));

@@ -260,8 +260,8 @@ and the scenario plots.</p>
         h.push_str("<h2 id=\"s2\">10. Scenario S2: steady-state characteristic</h2>\n");
         h.push_str(
             "<p>DCV closed, <code>Qp</code> ramped 0 &rarr; 60 L/min over 2 s and back over 2 s, at the \
-             settings 50, 100, 200 and 315 bar (the set screw <code>yo</code> = setting &middot; aP0 / ky; \
-             scenario runner <code>scenarios s2 --set yo=...</code>). The dynamic ramp lags the static \
+             set pressures <code>p_set</code> = 50, 100, 200 and 315 bar (scenario runner \
+             <code>scenarios s2 --set p_set=...</code>). The dynamic ramp lags the static \
              characteristic of the data sheet; the rising and falling branches differ by the friction hysteresis.</p>\n",
         );
         h.push_str(&s2_plot(s2)?);

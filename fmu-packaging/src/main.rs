@@ -137,7 +137,7 @@ fn s1_scenario(root: &Path, target: &Path, fmu_dir: &Path) -> Res<doc::Scenario>
 /// start values of `dp` and `ky` (the static pilot balance).
 const S2_SETTINGS: [f64; 4] = [50.0, 100.0, 200.0, 315.0];
 
-/// S2 (`scenarios s2 --set yo=...`) at each of [`S2_SETTINGS`]; empty when the runner is not there.
+/// S2 (`scenarios s2 --set p_set=...`) at each of [`S2_SETTINGS`]; empty when the runner is not there.
 fn s2_scenarios(
     target: &Path,
     fmu_dir: &Path,
@@ -153,13 +153,11 @@ fn s2_scenarios(
             .and_then(|v| v.start.parse().ok())
             .ok_or_else(|| format!("modelDescription.xml: no numeric start of {name}"))
     };
-    let (dp, ky) = (start("dp")?, start("ky")?);
-    let ap0 = std::f64::consts::PI * dp * dp / 4.0;
+    start("p_set")?;
     let mut runs = Vec::new();
     for setting in S2_SETTINGS {
-        let yo = setting * 1e5 * ap0 / ky;
         let csv = fmu_dir.join("s2-doc.csv");
-        let set = format!("yo={yo:e}");
+        let set = format!("p_set={:e}", setting * 1e5);
         step(&format!(
             "{} s2 --set {set} --csv {} (setting {setting} bar)",
             exe.display(),

@@ -10,10 +10,9 @@
 //!   wires an unconnected input connector to the previous connection's source).
 //! - `valve_<S>bar.ssd`: the same system with the valve bound to `resources/valve_<S>bar.ssv`
 //!   (SSP variants: tools that do not support them use SystemStructure.ssd).
-//! - `resources/valve_<S>bar.ssv`: the pilot spring precompression `yo` for a static pilot
-//!   cracking pressure S: from the pilot poppet's force balance on its seat,
-//!   `S = ky yo / aP0 + Pt`, so `yo = (S - Pt) aP0 / ky` with `aP0 = pi dp^2 / 4`, computed from
-//!   the `dp`, `ky` and `Pt` start values of the packaged valve's model description.
+//! - `resources/valve_<S>bar.ssv`: the set pressure `p_set` = S (the valve passes its `Q_set`
+//!   at S on the rising branch; the FMU solves its pilot precompression `yo` from it), for the
+//!   data sheet's settings; above the valve's rated pressure the FMU logs a warning.
 //!
 //! The coupling step is derived from both FMUs' parameters (docs/PUMP.md section 6): the
 //! hose-valve mode `omega = sqrt((Bh / Vh + B / V) / Lh)` must be resolved, `omega h <= 0.2`,
@@ -29,8 +28,8 @@ use super::Res;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Valve settings packaged as parameter sets [bar].
-pub const SETTINGS_BAR: [f64; 3] = [100.0, 200.0, 315.0];
+/// Valve settings packaged as parameter sets: the data sheet's set pressures [bar].
+pub const SETTINGS_BAR: [f64; 4] = [50.0, 100.0, 200.0, 315.0];
 /// Largest omega h accepted for the coupling step.
 const MAX_OMEGA_H: f64 = 0.2;
 /// Steps per decade the coupling step is chosen from.
@@ -76,35 +75,29 @@ const VALVE: [Connector; 3] = [
     },
 ];
 
-/// A parameter set of the valve: its name (file stem) and `yo` [m].
+/// A parameter set of the valve: its name (file stem) and set pressure `p_set` [Pa].
 pub struct Setting {
     pub bar: f64,
     pub name: String,
-    pub yo: f64,
+    pub p_set: f64,
     pub description: String,
 }
 
-/// `yo` for each of [`SETTINGS_BAR`] from the valve's model description.
+/// The set pressures of [`SETTINGS_BAR`] for the valve (which must have `p_set` and `Q_set`).
 pub fn settings(valve: &Model) -> Res<Vec<Setting>> {
-    let (dp, ky, pt) = (valve.start("dp")?, valve.start("ky")?, valve.start("Pt")?);
-    let ap0 = std::f64::consts::PI * dp * dp / 4.0;
+    valve.var("p_set")?;
+    let q_set = valve.start("Q_set")?;
     SETTINGS_BAR
         .iter()
         .map(|&bar| {
-            let yo = (bar * 1e5 - pt) * ap0 / ky;
-            if !(yo.is_finite() && yo >= 0.0) {
-                return Err(format!(
-                    "setting {bar} bar: yo = {yo} m (dp = {dp}, ky = {ky}, Pt = {pt})"
-                ));
-            }
+            let p_set = bar * 1e5;
             Ok(Setting {
                 bar,
                 name: format!("valve_{bar}bar"),
-                yo,
+                p_set,
                 description: format!(
-                    "Static pilot cracking pressure {bar} bar: yo = (setting - Pt) aP0 / ky, \
-                     aP0 = pi dp^2 / 4, with dp = {dp} m, ky = {ky} N/m, Pt = {pt} Pa \
-                     (start values of {})",
+                    "Set pressure p_set = {bar} bar: the valve passes Q_set = {:.3} L/min at                      {bar} bar (gauge, tank at 0) on the rising branch; {} solves its pilot                      precompression yo from it",
+                    q_set * 60_000.0,
                     valve.model_name
                 ),
             })
@@ -303,7 +296,7 @@ fn ssd(
 }
 
 fn ssv(set: &Setting, valve: &Model) -> Res<String> {
-    let unit = valve.var("yo")?.unit.clone();
+    let unit = valve.var("p_set")?.unit.clone();
     let unit_attr = if unit.is_empty() {
         String::new()
     } else {
@@ -316,13 +309,13 @@ fn ssv(set: &Setting, valve: &Model) -> Res<String> {
   xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
   description="{}">
   <ssv:Parameters>
-    <ssv:Parameter name="yo"><ssv:Real value="{:e}"{unit_attr}/></ssv:Parameter>
+    <ssv:Parameter name="p_set"><ssv:Real value="{:e}"{unit_attr}/></ssv:Parameter>
   </ssv:Parameters>
 {}</ssv:ParameterSet>
 "#,
         set.name,
         esc(&set.description),
-        set.yo,
+        set.p_set,
         units(&[valve], &[unit], "  ", "ssv:Units")
     ))
 }
@@ -426,18 +419,13 @@ mod tests {
     }
 
     #[test]
-    fn yo_follows_the_pilot_force_balance() {
-        let m = model(
-            &[var("dp", "3e-3"), var("ky", "35000"), var("Pt", "2e5")],
-            None,
-        );
+    fn the_sets_are_the_data_sheet_set_pressures() {
+        let m = model(&[var("p_set", "1e7"), var("Q_set", "1.6666666666666667e-05")], None);
         let s = settings(&m).unwrap();
-        let ap0 = std::f64::consts::PI * 9e-6 / 4.0;
-        for x in &s {
-            // back to the setting through S = ky yo / aP0 + Pt
-            assert!((35000.0 * x.yo / ap0 + 2e5 - x.bar * 1e5).abs() < 1e-6 * x.bar * 1e5);
-        }
-        assert_eq!(s[0].name, "valve_100bar");
+        let bars: Vec<f64> = s.iter().map(|x| x.p_set / 1e5).collect();
+        assert_eq!(bars, [50.0, 100.0, 200.0, 315.0]);
+        assert_eq!(s[1].name, "valve_100bar");
+        assert!(s[1].description.contains("1.000 L/min"), "{}", s[1].description);
     }
 
     #[test]

@@ -28,13 +28,13 @@ fn catalogue() -> Params {
         ("dp", 4e-3),
         ("my", 2.5e-3),
         ("ky", 46e3),
-        ("yo", 2.7318e-3),
         ("cy", 21.0),
         ("V1", 5.5e-6),
         ("V2", 2.3e-6),
     ] {
         v.set(n, x).expect("a parameter");
     }
+    let v = valve::datasheet::set_pressure::settled(&v).expect("p_set reachable");
     Params::new(v).expect("valid")
 }
 

@@ -15,7 +15,8 @@ const USAGE: &str = "usage: scenarios s1|s2|s3 [--csv FILE] [--dt SECONDS] [--rt
   datasheet [--csv-dir DIR]  the data sheet: p-Q curves, stability map, transients (CSV files into DIR)
   search-defaults [--samples N] [--seed S]  search a parameter set meeting the data-sheet targets
   --hold        hold inputs over each communication step instead of ramping them
-  --set yo=3e-3 override a docs/model.md parameter (SI units; repeatable)";
+  --set p_set=200e5  override a parameter (SI units; repeatable); yo follows p_set and Q_set
+                unless it is set itself (--set yo=3e-3: the screw)";
 
 struct Args {
     scenario: String,
@@ -50,6 +51,7 @@ fn parse() -> Result<Args, String> {
         let s = s.ok_or(format!("{what} needs a value"))?;
         s.parse::<f64>().map_err(|e| format!("{what} {s}: {e}"))
     };
+    let (mut by_screw, mut set_any) = (false, false);
     while let Some(flag) = it.next() {
         match flag.as_str() {
             "--csv" => a.csv = Some(it.next().ok_or("--csv needs a file")?),
@@ -66,10 +68,16 @@ fn parse() -> Result<Args, String> {
                     .ok_or(format!("--set {kv}: expected NAME=VALUE"))?;
                 let v = v.parse::<f64>().map_err(|e| format!("--set {kv}: {e}"))?;
                 a.values.set(k, v).map_err(|e| e.to_string())?;
+                by_screw |= k == "yo";
+                set_any = true;
             }
             "-h" | "--help" => return Err(String::new()),
             other => return Err(format!("unknown argument {other}")),
         }
+    }
+    // `--set yo=...` is the screw; otherwise yo follows p_set and Q_set (and the others).
+    if set_any && !by_screw {
+        a.values = valve::datasheet::set_pressure::settled(&a.values).map_err(|e| e.to_string())?;
     }
     Ok(a)
 }

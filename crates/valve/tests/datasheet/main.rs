@@ -14,6 +14,7 @@ mod engine;
 mod oracle;
 mod readme_figures;
 mod ringing;
+mod set_pressure;
 mod stability;
 mod statics;
 mod targets;
