@@ -363,11 +363,11 @@ fn figures_table(sheet: &Sheet) -> Result<String, String> {
     let settings = sheet.settings()?;
     let mut h = String::from("<table class=\"sheet\"><tr><th>figure</th>");
     for s in &settings {
-        let _ = write!(h, "<th>{s:.0} bar</th>");
+        let _ = write!(h, "<th>p_set {s:.0} bar</th>");
     }
     h.push_str("</tr>\n");
     let per_setting: [(&str, &str, usize); 8] = [
-        ("P_at_min_flow", "pressure at 1 L/min (cracking)", 1),
+        ("P_at_min_flow", "pressure at 1 L/min (= p_set)", 1),
         ("P_at_rated_flow", "pressure at rated flow", 1),
         (
             "override_rising",
@@ -407,9 +407,9 @@ fn figures_table(sheet: &Sheet) -> Result<String, String> {
     h.push_str("</tr>\n");
     h.push_str("</table>\n<table class=\"sheet\"><tr><th>figure</th><th>value</th></tr>\n");
     let single: [(&str, &str, usize); 16] = [
-        ("default_setting", "default setting", 1),
-        ("yo_at_setting_min", "set screw yo at 50 bar", 2),
-        ("yo_at_setting_max", "set screw yo at 315 bar", 2),
+        ("default_setting", "default set pressure p_set", 1),
+        ("yo_at_setting_min", "pilot precompression yo for p_set 50 bar", 2),
+        ("yo_at_setting_max", "pilot precompression yo for p_set 315 bar", 2),
         ("rated_flow", "rated flow", 0),
         ("main_stroke", "main stroke", 2),
         ("s1_P_steady", "S1: relief pressure at 30 L/min", 2),
@@ -513,9 +513,10 @@ pub fn section(sheet: &Sheet, number: usize) -> Result<String, String> {
          and falling flow (the Coulomb friction with the sign of the motion), the eigenvalues of the \
          exact Jacobian at each equilibrium (with the friction term as modelled and with the main \
          piston free: the smaller damping ratio counts), a 1 % perturbation simulated at the least \
-         damped points, and the S1 transient by the FMU's integrator. The setting is the static pilot \
-         cracking pressure <code>ky yo / aP0</code>; override is (P at rated flow &minus; P at 1 L/min) \
-         over the setting.</p>\n"
+         damped points, and the S1 transient by the FMU's integrator. A setting is the set pressure \
+         <code>p_set</code>: the valve passes <code>Q_set</code> = 1 L/min at <code>p_set</code> on the \
+         rising branch; override is (P at rated flow &minus; <code>p_set</code>) over \
+         <code>p_set</code>.</p>\n"
     );
     h.push_str(&figures_table(sheet)?);
     h.push_str(&pq_plot(sheet)?);

@@ -187,6 +187,17 @@ Binaries: {binaries}.</p>
 scenarios) and its defaults in <code>docs/defaults.md</code>; this page repeats the equations
 and adds what was computed when this FMU was packaged: the <a href="#datasheet">data sheet</a>
 and the scenario plots.</p>
+<h2 id="setting">Setting the valve</h2>
+<p>Set the valve by the pressure on its nameplate: <code>p_set</code> [Pa; shown in bar] is the
+inlet pressure (gauge, tank at 0) at which the valve passes <code>Q_set</code> [m3/s; default
+1 L/min] at rest, flow rising. The FMU solves the pilot spring precompression <code>yo</code> (a
+calculated parameter: read it, never set it) from the pair when initialisation ends, and again when
+either is set during a run (Co-Simulation: at that call; Model Exchange: in Event Mode). A pair the
+valve cannot reach (with <code>yo</code> from 0 to 20 mm, the pilot inside its stroke, a stable
+equilibrium at <code>Q_set</code>) is an error naming the reachable range, and the last good pair
+stays; above the rated 315 bar the FMU warns. With fmpy:
+<code>simulate_fmu("pilot_valve.fmu", start_values={{"p_set": 200e5}})</code>. To set the spring
+itself (precompression studies): <code>set_by_screw = true</code> and <code>yo_screw</code> [m].</p>
 "##,
         name = escape(get("modelName")),
         desc = escape(get("description")),

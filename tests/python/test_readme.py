@@ -21,11 +21,14 @@ def variables():
     from fmpy import read_model_description
 
     md = read_model_description(str(FMU))
-    return [v for v in md.modelVariables if v.causality in ("input", "output", "parameter")]
+    kinds = ("input", "output", "parameter", "calculatedParameter")
+    return [v for v in md.modelVariables if v.causality in kinds]
 
 
 def row(v):
-    kind = v.variability if v.causality == "parameter" else v.causality
+    kind = {"parameter": v.variability, "calculatedParameter": f"{v.variability}, calculated"}.get(
+        v.causality, v.causality
+    )
     start = "" if v.start is None else str(v.start)
     unit = v.unit or ""
     if v.displayUnit and v.displayUnit != unit:
@@ -56,7 +59,13 @@ if __name__ == "__main__" and sys.argv[1:] == ["--write"]:
     text = README.read_text()
     lines, a, b = section(text)
     want = {v.name: row(v) for v in variables()}
+    have = set()
+    last = a
     for i in range(a, b):
         if (m := ROW.match(lines[i])) and m.group(1) in want:
             lines[i] = want[m.group(1)]
+            have.add(m.group(1))
+            last = i
+    # Variables new to the XML: appended after the last row of the section.
+    lines[last + 1:last + 1] = [want[n] for n in want if n not in have]
     README.write_text("\n".join(lines) + ("\n" if text.endswith("\n") else ""))

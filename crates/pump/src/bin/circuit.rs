@@ -5,7 +5,8 @@
 //! Rust Jacobi co-simulation with communication step H instead. `--av A` holds the DCV
 //! area at A [m2] instead of C1's ramps (the circuit SSP's default experiment has the DCV
 //! closed: `--av 0`). `--set` takes valve
-//! (docs/model.md) or pump (docs/PUMP.md) parameter names.
+//! (docs/model.md) or pump (docs/PUMP.md) parameter names; the valve's `yo` follows its
+//! `p_set` and `Q_set` unless `--set yo=...` is given (the screw).
 #![allow(non_snake_case)]
 
 use pump::circuit::cosim::jacobi_circuit;
@@ -27,6 +28,7 @@ fn run() -> Result<(), String> {
         let s = s.ok_or(format!("{what} needs a value"))?;
         s.parse::<f64>().map_err(|e| format!("{what} {s}: {e}"))
     };
+    let (mut valve_set, mut by_screw) = (false, false);
     while let Some(a) = it.next() {
         match a.as_str() {
             "--csv" => csv = Some(it.next().ok_or("--csv needs a file")?),
@@ -49,11 +51,17 @@ fn run() -> Result<(), String> {
                 let v = v.parse::<f64>().map_err(|e| format!("--set {kv}: {e}"))?;
                 if pv.set(k, v).is_err() {
                     vv.set(k, v).map_err(|e| e.to_string())?;
+                    valve_set = true;
+                    by_screw |= k == "yo";
                 }
             }
             "-h" | "--help" => return Err(USAGE.into()),
             o => return Err(format!("unknown argument {o}\n{USAGE}")),
         }
+    }
+    // The valve's yo follows its p_set and Q_set unless `--set yo=...` sets the screw.
+    if valve_set && !by_screw {
+        vv = valve::datasheet::set_pressure::settled(&vv).map_err(|e| e.to_string())?;
     }
     let valve = Params::new(vv).map_err(|e| e.to_string())?;
     let pump = PumpParams::new(pv).map_err(|e| e.to_string())?;
