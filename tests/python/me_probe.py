@@ -14,7 +14,8 @@ FLOWS = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"]
 
 
 class MEProbe:
-    """A Model Exchange instance with the parameters `start` (set before initialisation)."""
+    """A Model Exchange instance with the parameters `start` (set before initialisation; Real
+    and Boolean ones, e.g. the screw route's set_by_screw)."""
 
     def __init__(self, unzipdir, md, start=None, name="probe"):
         from fmpy.fmi2 import FMU2Model
@@ -32,7 +33,13 @@ class MEProbe:
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)
         if start:
-            self.fmu.setReal([self.vr[k] for k in start], [float(v) for v in start.values()])
+            from util import split_start
+
+            reals, bools = split_start(md, start)
+            if bools:
+                self.fmu.setBoolean([self.vr[k] for k in bools], list(bools.values()))
+            if reals:
+                self.fmu.setReal([self.vr[k] for k in reals], list(reals.values()))
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
         while self.fmu.newDiscreteStates()[0]:  # newDiscreteStatesNeeded

@@ -70,7 +70,7 @@ def test_nan_input_rejected(unzipdir, md, clean):
 
 
 def test_nan_parameter_rejected(unzipdir, md, clean):
-    rows = _run_with_bad_call(unzipdir, md, lambda s: s.set(yo=math.nan), ["yo"])
+    rows = _run_with_bad_call(unzipdir, md, lambda s: s.set(p_set=math.nan), ["p_set", "finite"])
     assert np.array_equal(rows, clean)
 
 

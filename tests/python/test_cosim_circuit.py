@@ -83,9 +83,11 @@ def compare(ref, co, skip_first=False, h=H):
     return eP, eQ, bP, bQ
 
 
-# docs/defaults.md's data sheet, 100 bar setting, rising branch: P at 1 and 120 L/min [bar]
-# (regression pins: the project's own data sheet of the model, not independent values)
-P_1LPM, P_120LPM = 108.2, 113.5
+# The data sheet's rising branch at the default set pressure, P at 1 and 120 L/min [bar]: at
+# 1 L/min (Q_set) it is p_set itself, by the definition of p_set; at 120 L/min p_set (1 + the
+# override 5.10 %) (a regression pin: the project's own data sheet of the model, not an
+# independent value)
+P_1LPM, P_120LPM = util.P_SET / util.BAR, 105.10
 
 
 def pump_delivery(P, p=cosim_jacobi.PUMP_DEFAULTS, n=cosim_jacobi.N_1500):
@@ -109,8 +111,9 @@ def test_reference_figures(ref):
     p_open_circuit within 0.01 bar (the circuit still rings by a few mbar there, the DCV-open mode
     -100 +- 356i rad/s of docs/PUMP.md section 6 decaying since the pump's ramp ended at 0.05 s).
     Relieving (t = 0.9 s): the hose delivers the pump's steady flow (closed form, 1e-4); the
-    pressure is docs/model.md section 9's S1 relief pressure at 30 L/min (Radau5), moved along the
-    data sheet's rising p-Q curve at 100 bar to the delivered flow, within 0.1 bar."""
+    pressure is the default valve's S1 relief pressure at 30 L/min (Radau5, tests/pinned/
+    s1_default.json), moved along the data sheet's rising p-Q curve at p_set = 100 bar to the
+    delivered flow, within 0.1 bar."""
     t = ref["t"]
     i9, i1 = int(round(0.9 / H)), int(round(0.1 / H))
     q9 = ref["Q"][i9]
@@ -161,7 +164,7 @@ def test_libcosim_runner_drives_the_valve_alone(fmu_path, tmp_path):
     """The OSP runner's mechanics (SSP loading, override of av, observer) on the valve FMU
     alone, an SSP folder with one component and the valve's Qp start value (30 L/min): S1
     with av held over 1e-4 s steps; the open pressure (closed form, 7.071 bar) and the settled one
-    (docs/model.md section 9, 109.26 bar) within 0.5 %."""
+    (S1's, tests/pinned/s1_default.json) within 0.5 %."""
     pytest.importorskip("libcosimpy")
     import shutil
 

@@ -14,9 +14,9 @@ def test_default_simulation_settles_at_relief_pressure(fmu_path):
     t, P = res["time"], res["P"]
     assert abs(t[0]) < 1e-12 and abs(t[-1] - 0.5) < 1e-9, (t[0], t[-1])
     assert P[0] == 0.0  # rest start, gauge pressure of the tank
-    # Settled: the last 0.1 s stay within 0.5 % of S1's relief pressure, 109.26 bar (docs/model.md
-    # section 9; the default experiment reaches S1's loaded state, DCV shut at 30 L/min, from rest;
-    # a regression pin, the model's own figure, docs/CLAIMS.md) ...
+    # Settled: the last 0.1 s stay within 0.5 % of S1's relief pressure (tests/pinned/
+    # s1_default.json; the default experiment reaches S1's loaded state, DCV shut at 30 L/min,
+    # from rest; a regression pin, the model's own figure, docs/CLAIMS.md) ...
     last = t >= 0.4
     print(f"P(0.5) = {P[-1] / BAR:.4f} bar, range over [0.4, 0.5]: "
           f"{P[last].min() / BAR:.4f} .. {P[last].max() / BAR:.4f} bar")

@@ -32,12 +32,13 @@ def simulate3(**kw):
 @pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])
 def test_default_experiment_settles_at_the_relief_pressure(fmi_type):
     """No input: DCV closed, 30 L/min; 0 to 0.5 s (DefaultExperiment): P settles at the
-    default valve's 109.26 bar (docs/model.md section 9), within 0.5 %, in both interfaces."""
+    default valve's S1 relief pressure (tests/pinned/s1_default.json), within 0.5 %, in both
+    interfaces."""
     r = simulate3(fmi_type=fmi_type, output=["P", "x", "y"])
     assert r["time"][-1] == pytest.approx(0.5)
-    p = r["P"][-1] / util.BAR
-    print(f"\n{fmi_type}: P(0.5 s) = {p:.3f} bar")
-    assert abs(p - 109.26) < 0.005 * 109.26, p  # regression pin (docs/CLAIMS.md)
+    p = r["P"][-1]
+    print(f"\n{fmi_type}: P(0.5 s) = {p / util.BAR:.3f} bar")
+    assert abs(p - util.S1_P_SS) < 0.005 * util.S1_P_SS, p / util.BAR  # regression pin (docs/CLAIMS.md)
 
 
 @pytest.fixture(scope="module")

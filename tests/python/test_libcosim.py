@@ -1,9 +1,10 @@
 """libcosimpy 0.0.6 (OSP libcosim, C++ on FMI Library) runs S1 with two instances of the FMU in
 one execution, fixed step 1e-4 s. libcosim sets no input derivatives: av is held over each step
 at its value at the step start (set by an override manipulator before each step of the ramps).
-Both instances must relieve at docs/model.md's pressure (109.26 bar within 0.5 % at t = 0.9 s),
-overshoot on the way (docs/model.md: peak 127.7 bar; above 120 bar asked), be reseated at the
-closed-form DCV-open pressure 7.071 bar (0.01 bar) at 1.5 s, and agree with each other exactly."""
+Both instances must relieve at the default valve's S1 pressure (tests/pinned/s1_default.json,
+within 0.5 % at t = 0.9 s), overshoot on the way (the pinned peak is 16.8 % above it; more than
+10 % asked), be reseated at the closed-form DCV-open pressure 7.071 bar (0.01 bar) at 1.5 s, and
+agree with each other exactly."""
 
 import numpy as np
 
@@ -67,6 +68,6 @@ def test_libcosim_s1_two_instances(fmu_path):
         assert abs(p_ss - util.S1_P_SS) <= 0.005 * util.S1_P_SS, p_ss / BAR
         assert abs(p_open - util.p_open_analytic()) < 0.01 * BAR
         assert abs(p_end - util.p_open_analytic()) < 0.01 * BAR
-        assert peaks[j] > 120 * BAR  # it did load and overshoot
+        assert peaks[j] > 1.1 * util.S1_P_SS  # it did load and overshoot
     for t in samples:
         assert np.array_equal(samples[t][0], samples[t][1]), t

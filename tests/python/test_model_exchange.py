@@ -135,8 +135,8 @@ def test_s1_by_cvode_agrees_with_co_simulation(s1_me, s1_hold_1ms, s1_ramp_1ms):
         v, t = worst[name]
         assert v < 0.05 * util.BAR, f"{name}: {v / util.BAR:.4f} bar at t = {t:.3f} s"
     assert worst["x"][0] < 0.01 * XMAX and worst["y"][0] < 0.01 * YMAX, worst
-    # The figures of docs/model.md 9 hold for the ME run too: relief at 109.26 bar (0.5 %), back
-    # at the closed-form DCV-open 7.071 bar (0.01 bar).
+    # The S1 figures hold for the ME run too: relief at the pinned pressure (0.5 %), back at the
+    # closed-form DCV-open 7.071 bar (0.01 bar).
     k = int(round(util.T_STEADY / 1e-3))
     # util.S1_P_SS is a regression pin (the model's own S1 figure; docs/CLAIMS.md)
     assert abs(me["P"][k] - util.S1_P_SS) < 0.005 * util.S1_P_SS, me["P"][k] / util.BAR

@@ -1,16 +1,17 @@
 """S1 (DCV loading and unloading, docs/model.md section 9) through fmpy's input= signal.
 
-Expected figures: docs/model.md's table for the defaults, which are those of Radau5 at rtol 1e-9
-(an independent stiff solver, crates/valve/tests/scenarios/oracle.rs), and the closed form of the
-DCV-open pressure. The tolerances are those this file always had, which stay well outside the
-solvers' agreement (1.5e-4 bar) and account for the output grid:
+Expected figures: the default valve's (p_set = 100 bar at Q_set = 1 L/min) S1 pinned in
+tests/pinned/s1_default.json, which are those of Radau5 at rtol 1e-9 (an independent stiff
+solver, crates/valve/tests/scenarios/oracle.rs), and the closed form of the DCV-open pressure.
+The tolerances are those this file always had, which stay well outside the solvers' agreement
+(1.5e-4 bar) and account for the output grid:
   P open 7.071 bar: the analytic value rho/2 (Qp/(Cdv av))^2 to 0.01 bar (see util.p_open_analytic)
-  peak 127.7 bar +- 1 bar at 0.1183 +- 0.001 s (only at 0.1 ms output: P rises ~70 bar/ms just
-      before the peak, so 1 ms samples cannot resolve it; the 1 ms run is held to the Rust
-      S1 at its own samples instead)
-  2 % settling 0.1214 +- 0.001 s (at 0.1 ms output; +- 0.002 s on the 1 ms grid, one sample)
-  settled P 109.26, P1 103.66, P2 103.42 bar: +- 0.5 %
-  x 0.1235 +- 0.001 mm, y 0.0253 +- 0.001 mm
+  peak (pinned 117.94 bar) +- 1 bar at (0.1180) +- 0.001 s (only at 0.1 ms output: P rises
+      ~70 bar/ms just before the peak, so 1 ms samples cannot resolve it; the 1 ms run is held
+      to the Rust S1 at its own samples instead)
+  2 % settling (0.1197 s) +- 0.001 s (at 0.1 ms output; +- 0.002 s on the 1 ms grid, one sample)
+  settled P, P1, P2 (100.99, 95.43, 95.18 bar): +- 0.5 %
+  x (0.1286 mm) +- 0.001 mm, y (0.0263 mm) +- 0.001 mm
   reseated at 1.5 s: P back to the analytic 7.071 bar (0.01 bar), x <= 0, y <= 0.
 Regression pins: every figure but P open is the project's own model integrated (Radau5 of the
 same equations), so it catches a change of the results, not a wrong equation; the independent
@@ -31,6 +32,8 @@ def figures(res):
 
 def check_steady_figures(k: util.KeyFigures):
     p_open = util.p_open_analytic()
+    # the pinned DCV-open pressure is the closed form's (the one pin with an independent route)
+    assert abs(util.S1_P_OPEN - p_open) < 0.01 * BAR, (util.S1_P_OPEN / BAR, p_open / BAR)
     assert abs(k.P_open - p_open) < 0.01 * BAR, (k.P_open / BAR, p_open / BAR)
     assert abs(k.P_ss - util.S1_P_SS) <= 0.005 * util.S1_P_SS, k.P_ss / BAR
     assert abs(k.P1_ss - util.S1_P1_SS) <= 0.005 * util.S1_P1_SS, k.P1_ss / BAR

@@ -1,17 +1,18 @@
 """S2 (docs/model.md section 9): DCV closed, Qp ramped 0 -> 60 L/min over 2 s and back over 2 s, at
-the settings 50, 100, 200 and 315 bar, through fmpy with input derivatives. A setting S is the
-static pilot cracking pressure ky yo / aP0 (aP0 = pi dp^2 / 4, docs/model.md section 10), so each
-run sets the closed form yo = S aP0 / ky (ky, dp of docs/defaults.md).
+the data sheet's set pressures p_set = 50, 100, 200 and 315 bar (at Q_set = 1 L/min), through
+fmpy with input derivatives. The FMU solves each run's pilot precompression yo from p_set; the
+test reads it back.
 
 Cracking pressure: P at the first instant on the rising ramp at which the relief flow
 Qrv = Qts + Qtp + Ql exceeds 0.5 L/min (0.83 % of the 60 L/min rated flow; the leakage kl P alone
 is 0.19 L/min at 315 bar, so the threshold is crossed by the pilot, not by leakage). Linearly
 interpolated between the 1 ms samples.
 
-Expected: increasing with the setting and linear in yo, the pilot balance P2 aP0 ~ ky yo giving a
-slope near ky / aP0 = 36.6 bar/mm. Tolerances: residual of a straight-line fit within 2 % of the
-span of the four cracking pressures; slope within 10 % of ky / aP0 (the jet force, the area aP(y)
-and the drops across the damping orifices at the crossing make the rest).
+Expected: increasing with the set pressure and linear in the solved yo, the pilot balance
+P2 aP0 ~ ky yo giving a slope near ky / aP0 = 36.6 bar/mm. Tolerances: residual of a
+straight-line fit within 2 % of the span of the four cracking pressures; slope within 10 % of
+ky / aP0 (the jet force, the area aP(y) and the drops across the damping orifices at the
+crossing make the rest).
 """
 
 import numpy as np
@@ -46,14 +47,16 @@ def s2_runs(unzipdir, md):
             output_interval=1e-3,
             input=util.s2_input(),
             set_input_derivatives=True,
-            start_values={"yo": util.yo_for(s_bar * BAR)},
-            output=["P", "P2", "x", "y", "Qrv", "Qp"],
+            start_values={"p_set": s_bar * BAR},
+            output=["P", "P2", "x", "y", "Qrv", "Qp", "yo"],
         )
     return runs
 
 
 def test_s2_cracking_pressure_increasing_and_linear_in_yo(s2_runs):
-    yo = np.array([util.yo_for(s * BAR) for s in SETTINGS])
+    yo = np.array([s2_runs[s]["yo"][0] for s in SETTINGS])
+    # yo is a parameter: the same value over the whole run
+    assert all(np.all(s2_runs[s]["yo"] == s2_runs[s]["yo"][0]) for s in SETTINGS)
     pc, tc = zip(*(crack(s2_runs[s]) for s in SETTINGS))
     pc = np.array(pc)
     for s, k, p, t in zip(SETTINGS, yo, pc, tc):
@@ -62,7 +65,7 @@ def test_s2_cracking_pressure_increasing_and_linear_in_yo(s2_runs):
         i_30u = int(np.argmin(np.abs(r["time"] - 1.0)))
         i_30d = int(np.argmin(np.abs(r["time"] - 3.0)))
         print(
-            f"setting {s} bar (yo = {k / MM:.4f} mm): cracking {p / BAR:7.2f} bar (t = {t:.4f} s, Qp = "
+            f"p_set {s} bar (yo = {k / MM:.4f} mm): cracking {p / BAR:7.2f} bar (t = {t:.4f} s, Qp = "
             f"{30 * t:.2f} L/min); P at 60 L/min {r['P'][i_max] / BAR:7.2f} bar; "
             f"at 30 L/min rising {r['P'][i_30u] / BAR:7.2f}, falling {r['P'][i_30d] / BAR:7.2f} bar"
         )

@@ -64,8 +64,8 @@ def test_s3_communication_step_independence(s3_runs, h):
 
 def test_s3_figures(s3_runs):
     """S3 loads and relieves like S1: the settled values do not depend on the closure's shape
-    (S1's relief pressure of docs/model.md section 9, 109.26 bar, within 0.5 %; the DCV-open
-    pressure by its closed form)."""
+    (S1's relief pressure, tests/pinned/s1_default.json, within 0.5 %; the DCV-open pressure by
+    its closed form)."""
     out = s3_runs[1e-5]
     t = np.arange(1501) * 1e-3
     k = util.key_figures(t, *out.T)

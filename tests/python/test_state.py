@@ -1,4 +1,5 @@
-"""Tunable yo, independent instances, and FMU state save/restore/serialize (fmpy FMU2Slave)."""
+"""The tunable set pressure, independent instances, and FMU state save/restore/serialize (fmpy
+FMU2Slave)."""
 
 import numpy as np
 
@@ -45,62 +46,73 @@ def _mean_P(s, n=500, h=1e-4):
     return p.mean(), p.min(), p.max()
 
 
-def test_yo_tuned_during_run_moves_set_pressure(unzipdir, md):
-    """Default inputs (DCV closed, 30 L/min). After settling at the default 100 bar setting
-    (yo = 2.7318 mm), yo := 5.4636 mm, the 200 bar setting (yo = S aP0 / ky; tunable, set between
-    steps): P moves to the relief pressure of a fresh run at 200 bar (mean over 50 ms, to 0.01
-    bar), about ky * 2.7318 mm / aP0 = 100 bar higher (20 % band: flow forces and orifice drops).
-    Before the change P is S1's relief pressure of docs/model.md section 9 (109.26 bar, 0.5 %).
-    Both settled runs are steady: P varies by less than 0.01 bar over the 50 ms (a limit cycle
-    like the first set's would ripple it by 0.06 bar)."""
-    yo_200 = util.yo_for(200 * BAR)
+def test_p_set_tuned_during_run_moves_the_relief_pressure(unzipdir, md):
+    """Default inputs (DCV closed, 30 L/min). After settling at the default p_set = 100 bar,
+    p_set := 200 bar (tunable, set between steps; the FMU solves yo at the call): P moves to the
+    relief pressure of a fresh run at 200 bar (mean over 50 ms, to 0.01 bar), and yo to the
+    fresh run's. The relief pressure moves by the step of p_set plus the change of the override
+    between 1 and 30 L/min, a few per cent of it (data sheet: 5.1 % over 1 -> 120 L/min at 100
+    bar, 3.6 % at 200 bar): within 5 % of 100 bar. The precompression moves by about the static
+    pilot balance, aP0 / ky times the step (20 % band: flow forces and orifice drops). Before the
+    change P is S1's relief pressure (tests/pinned/s1_default.json, 0.5 %). Both settled runs are
+    steady: P varies by less than 0.01 bar over the 50 ms (a limit cycle like the first set's
+    would ripple it by 0.06 bar)."""
+    p_200 = 200 * BAR
     a = util.Slave(unzipdir, md, name="tuned")
     b = util.Slave(unzipdir, md, name="fresh200bar")
     try:
         a.init()
+        yo_100 = a.get("yo")[0]
         for _ in range(300):
             a.step(H)
         p_100, lo1, hi1 = _mean_P(a)
-        a.set(yo=yo_200)
+        a.set(p_set=p_200)
+        yo_tuned = a.get("yo")[0]
         for _ in range(300):
             a.step(H)
         p_tuned, lo_t, hi_t = _mean_P(a)
-        b.init(yo=yo_200)
+        b.init(p_set=p_200)
+        yo_fresh = b.get("yo")[0]
         for _ in range(350):
             b.step(H)
         p_fresh, lo_f, hi_f = _mean_P(b)
     finally:
         a.free()
         b.free()
-    expected = util.setting(yo_200) - util.setting(util.YO)
-    print(f"100 bar: {p_100 / BAR:.4f} bar (ripple {(hi1 - lo1) / BAR:.2e}); tuned to 200 bar: "
-          f"{p_tuned / BAR:.4f} bar (ripple {(hi_t - lo_t) / BAR:.2e}); fresh 200 bar: "
-          f"{p_fresh / BAR:.4f} bar (ripple {(hi_f - lo_f) / BAR:.2e}); ky dyo / aP0 = {expected / BAR:.2f} bar")
+    d_balance = util.yo_of_balance(p_200 - util.P_SET)
+    print(f"100 bar: {p_100 / BAR:.4f} bar (ripple {(hi1 - lo1) / BAR:.2e}, yo {yo_100 / MM:.5f} mm); "
+          f"tuned to 200 bar: {p_tuned / BAR:.4f} bar (ripple {(hi_t - lo_t) / BAR:.2e}, yo "
+          f"{yo_tuned / MM:.5f} mm); fresh 200 bar: {p_fresh / BAR:.4f} bar (ripple "
+          f"{(hi_f - lo_f) / BAR:.2e}, yo {yo_fresh / MM:.5f} mm); aP0 dp_set / ky = {d_balance / MM:.4f} mm")
     # util.S1_P_SS is a regression pin (the model's own S1 figure; docs/CLAIMS.md)
     assert abs(p_100 - util.S1_P_SS) <= 0.005 * util.S1_P_SS
+    # the same solve of the static equations (P_TOL 1e-3 Pa over ky / aP0 = 3.7e9 Pa/m: 3e-13 m)
+    assert abs(yo_tuned - yo_fresh) <= 1e-12, (yo_tuned, yo_fresh)
     assert abs(p_tuned - p_fresh) <= 0.01 * BAR
-    assert 0.8 * expected <= p_tuned - p_100 <= 1.2 * expected
+    assert abs((p_tuned - p_100) - (p_200 - util.P_SET)) <= 0.05 * (p_200 - util.P_SET)
+    assert 0.8 * d_balance <= yo_tuned - yo_100 <= 1.2 * d_balance
     for lo, hi in [(lo1, hi1), (lo_t, hi_t), (lo_f, hi_f)]:
         assert hi - lo < 0.01 * BAR, (hi - lo) / BAR
 
 
 def test_two_instances_with_different_parameters(unzipdir, md):
     """Two instances in one process, stepped alternately: each reproduces, bit for bit, its own
-    solo run (no shared state); their relief pressures differ as their yo do."""
-    def solo(yo):
-        s = util.Slave(unzipdir, md, name=f"solo{yo}")
+    solo run (no shared state); their relief pressures differ as their set pressures do (80 and
+    120 bar: by more than 30 bar, the step less the 30 L/min overrides' difference)."""
+    def solo(p_set):
+        s = util.Slave(unzipdir, md, name=f"solo{p_set}")
         try:
-            init_s1(s, yo=yo)
+            init_s1(s, p_set=p_set)
             return drive_s1(s, 0, 300)
         finally:
             s.free()
 
-    ref_a, ref_b = solo(2 * MM), solo(3 * MM)
+    ref_a, ref_b = solo(80 * BAR), solo(120 * BAR)
     a = util.Slave(unzipdir, md, name="A")
     b = util.Slave(unzipdir, md, name="B")
     try:
-        init_s1(a, yo=2 * MM)
-        init_s1(b, yo=3 * MM)
+        init_s1(a, p_set=80 * BAR)
+        init_s1(b, p_set=120 * BAR)
         rows_a, rows_b = [], []
         for k in range(300):
             rows_a.append(drive_s1(a, k, k + 1)[0])
@@ -109,7 +121,7 @@ def test_two_instances_with_different_parameters(unzipdir, md):
         a.free()
         b.free()
     rows_a, rows_b = np.array(rows_a), np.array(rows_b)
-    print(f"P(0.3): A (yo 2 mm) {rows_a[-1, 0] / BAR:.4f} bar, B (yo 3 mm) {rows_b[-1, 0] / BAR:.4f} bar")
+    print(f"P(0.3): A (p_set 80 bar) {rows_a[-1, 0] / BAR:.4f} bar, B (p_set 120 bar) {rows_b[-1, 0] / BAR:.4f} bar")
     assert np.array_equal(rows_a, ref_a)
     assert np.array_equal(rows_b, ref_b)
     assert rows_b[-1, 0] - rows_a[-1, 0] > 30 * BAR
@@ -141,12 +153,13 @@ def test_fmu_state_restore_reproduces_run_bit_for_bit(unzipdir, md):
 
 
 def test_serialized_state_into_second_instance(unzipdir, md):
-    """Serialize the state at t = 0.11 s (with a tuned yo = 2.5 mm), deserialize it into a fresh
-    instance with default parameters: that instance continues exactly as the first."""
+    """Serialize the state at t = 0.11 s (with the precompression set by the screw, yo = 2.5 mm),
+    deserialize it into a fresh instance with default parameters: that instance continues
+    exactly as the first, with the first one's yo."""
     a = util.Slave(unzipdir, md, name="src")
     b = util.Slave(unzipdir, md, name="dst")
     try:
-        init_s1(a, yo=2.5 * MM)
+        init_s1(a, **util.screw(2.5 * MM))
         drive_s1(a, 0, 110, record=False)
         st = a.fmu.getFMUstate()
         blob = a.fmu.serializeFMUstate(st)

@@ -5,6 +5,8 @@ import sys
 import zipfile
 from pathlib import Path
 
+import util
+
 BIN = Path(sys.executable).parent
 
 
@@ -62,5 +64,13 @@ def test_model_description_capabilities(md):
         assert names[n].causality == "input", n
     for n in ["P", "P1", "P2", "x", "y", "vx", "vy", "Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"]:
         assert names[n].causality == "output", n
-    assert names["yo"].causality == "parameter" and names["yo"].variability == "tunable"
+    # the setting: the set-pressure pair and the screw are tunable parameters; yo is calculated
+    # from them (no start value), readable and tunable, never set
+    for n in ["p_set", "Q_set", "yo_screw"]:
+        assert names[n].causality == "parameter" and names[n].variability == "tunable", n
+    assert names["set_by_screw"].causality == "parameter" and names["set_by_screw"].variability == "fixed"
+    assert names["yo"].causality == "calculatedParameter" and names["yo"].variability == "tunable"
+    assert names["yo"].initial == "calculated" and names["yo"].start is None
+    assert float(names["p_set"].start) == util.P_SET and float(names["Q_set"].start) == util.Q_SET
+    assert float(names["p_set"].max) == util.P_SET_MAX
     assert names["rho"].variability == "fixed"

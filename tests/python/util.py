@@ -36,15 +36,39 @@ RHO = 870.0  # oil density [kg/m^3]
 CDV = 0.62  # DCV discharge coefficient [1]
 KY = 46000.0  # pilot spring rate [N/m]
 DP = 4e-3  # pilot seat diameter [m]
-YO = 2.7318e-3  # pilot spring precompression, the 100 bar setting [m]
 CY = 21.0  # added pilot damping [N s/m]
+# The setting: the valve passes Q_SET at the static inlet pressure P_SET (gauge, Pt = 0) on the
+# rising branch; the FMU solves the pilot precompression yo from the pair (a calculated
+# parameter: read it back, never set it).
+P_SET = 100e5  # default set pressure p_set [Pa]
+Q_SET = 1 * LPM  # its reference flow Q_set [m^3/s]
+P_SET_MAX = 630e5  # largest p_set the FMU accepts [Pa]
+P_RATED = 315e5  # rated pressure: above it p_set is accepted with a warning [Pa]
+SETTINGS_BAR = [50, 100, 200, 315]  # the data sheet's set pressures [bar]
 
-# docs/model.md section 9, the defaults' S1 (Radau5 at rtol 1e-9, an independent stiff solver;
-# crates/valve/tests/scenarios/oracle.rs ties it to the FMU's integrator)
-S1_P_PEAK, S1_T_PEAK = 127.7 * BAR, 0.1183  # peak after the closure [Pa], [s]
-S1_T_SETTLE = 0.1214  # 2 % settled [s]
-S1_P_SS, S1_P1_SS, S1_P2_SS = 109.26 * BAR, 103.66 * BAR, 103.42 * BAR  # relieving at 0.9 s [Pa]
-S1_X_SS, S1_Y_SS = 0.1235 * MM, 0.0253 * MM  # lifts relieving [m]
+# The defaults' S1 (Radau5 at rtol 1e-9, an independent stiff solver of the same equations;
+# crates/valve/tests/scenarios/oracle.rs ties it to the FMU's integrator), pinned once for the
+# Rust and the Python tests in tests/pinned/s1_default.json (SI units).
+PINNED_S1 = ROOT / "tests" / "pinned" / "s1_default.json"
+
+
+def _pinned_s1():
+    import json
+
+    d = json.loads(PINNED_S1.read_text())
+    want = {"p_open", "p_peak", "t_peak", "t_settle", "P", "P1", "P2", "x", "y"}
+    missing = sorted(want - set(d))
+    if missing:
+        raise KeyError(f"{PINNED_S1} lacks {missing}")
+    return {k: float(d[k]) for k in want}
+
+
+S1 = _pinned_s1()
+S1_P_PEAK, S1_T_PEAK = S1["p_peak"], S1["t_peak"]  # peak after the closure [Pa], [s]
+S1_T_SETTLE = S1["t_settle"]  # 2 % settled [s]
+S1_P_SS, S1_P1_SS, S1_P2_SS = S1["P"], S1["P1"], S1["P2"]  # relieving at 0.9 s [Pa]
+S1_X_SS, S1_Y_SS = S1["x"], S1["y"]  # lifts relieving [m]
+S1_P_OPEN = S1["p_open"]  # DCV open, before the closure [Pa]
 
 
 def ap0(dp=DP):
@@ -52,14 +76,42 @@ def ap0(dp=DP):
     return math.pi * dp**2 / 4
 
 
-def setting(yo, ky=KY, dp=DP):
-    """The setting, the static pilot cracking pressure ky yo / aP0 (tank at 0) [Pa]."""
+def pilot_balance(yo, ky=KY, dp=DP):
+    """The static pilot cracking pressure ky yo / aP0 (tank at 0) of a precompression yo [Pa]:
+    the pilot poppet's force balance on its seat, (P2 - Pt) aP0 = ky yo."""
     return ky * yo / ap0(dp)
 
 
-def yo_for(p_set, ky=KY, dp=DP):
-    """The pilot spring precompression of a setting p_set [Pa]: yo = p_set aP0 / ky [m]."""
-    return p_set * ap0(dp) / ky
+def yo_of_balance(p, ky=KY, dp=DP):
+    """The precompression whose static pilot cracking pressure is p [Pa]: yo = p aP0 / ky [m]."""
+    return p * ap0(dp) / ky
+
+
+def screw(yo):
+    """Start values that set the pilot precompression directly (the screw route): yo = yo_screw,
+    p_set ignored."""
+    return {"set_by_screw": True, "yo_screw": float(yo)}
+
+
+def by_screw(params):
+    """A parameter dict in which `yo` (a precompression the valve is defined by) is given by
+    the screw route instead: the FMU's yo is calculated and cannot be set."""
+    params = dict(params)
+    if "yo" in params:
+        params.update(screw(params.pop("yo")))
+    return params
+
+
+def split_start(md, start):
+    """Start values by FMI type: ({name: float} for Real, {name: bool} for Boolean)."""
+    types = {v.name: v.type for v in md.modelVariables}
+    reals, bools = {}, {}
+    for k, v in start.items():
+        if types.get(k) == "Boolean":
+            bools[k] = bool(v)
+        else:
+            reals[k] = float(v)
+    return reals, bools
 
 
 def fix_fmpy_input_derivatives():
@@ -363,8 +415,12 @@ class Slave:
         return [self.vr[n] for n in names]
 
     def set(self, **values):
-        names = list(values)
-        self.fmu.setReal(self.refs(names), [float(values[n]) for n in names])
+        """fmi2SetReal of the Real values, fmi2SetBoolean of the Boolean ones (one call each)."""
+        reals, bools = split_start(self.md, values)
+        if bools:
+            self.fmu.setBoolean(self.refs(list(bools)), list(bools.values()))
+        if reals:
+            self.fmu.setReal(self.refs(list(reals)), list(reals.values()))
 
     def get(self, *names):
         return self.fmu.getReal(self.refs(names))
