@@ -13,13 +13,20 @@ task costs the scheduler a few ms). The per-run figures (tools/figures.py) go to
 row per run, and a failed run (a rejected parameter -> fmi2Error, an integration failure) is a
 row with status "error" and the error text, never dropped.
 
-    python tools/design_study.py --grid yo=1.3659e-3,2.7318e-3,5.4636e-3,8.6052e-3
+    python tools/design_study.py --grid p_set=50e5,100e5,200e5,315e5
     python tools/design_study.py --lhs 200 --range d1=0.8e-3:1.1e-3 --range d2=1.2e-3:2.2e-3 --seed 1
-    python tools/design_study.py --grid yo=2.7318e-3,5.4636e-3 --grid V2=1e-6:4e-6:3 --set cy=25 --out study/
+    python tools/design_study.py --grid p_set=50e5:315e5:4 --grid V2=1e-6:4e-6:3 --set cy=25 --out study/
+    python tools/design_study.py --set set_by_screw=true --grid yo_screw=1e-3:9e-3:5
 
-(the first: the settings 50, 100, 200 and 315 bar, yo = S aP0 / ky; the second: the orifices
+(the first: the data sheet's set pressures 50, 100, 200 and 315 bar; the second: the orifices
 across the windows of docs/defaults.md, where the pilot lifts first (d1 >= 0.9 mm) and the
-override stays low (d1 <= 1 mm, d2 >= 1.6 mm), and beyond them.)
+override stays low (d1 <= 1 mm, d2 >= 1.6 mm), and beyond them; the last: a precompression
+study, the pilot spring set by the screw instead of by a set pressure.)
+
+The valve is set by its set pressure p_set [Pa] (at Q_set [m3/s]): the FMU solves the pilot
+precompression yo from the pair, so yo is a calculated parameter and cannot be swept or set.
+To sweep the precompression itself, set set_by_screw=true and sweep yo_screw [m] (p_set is
+then ignored). Every row holds the yo the FMU used (read back after initialisation).
 
 Grid: NAME=LO:HI:N (N points, linspace) or NAME=V1,V2,...; several --grid make the full
 product. LHS: --lhs N with one --range NAME=LO:HI per dimension (one stratified sample per
@@ -59,7 +66,7 @@ T_END = 1.5
 # ---------------------------------------------------------------- sampling plans
 
 def parse_grid(spec: str):
-    """'yo=1e-3:4e-3:4' -> ('yo', [1e-3, 2e-3, 3e-3, 4e-3]); 'yo=1e-3,2e-3' -> list."""
+    """'p_set=50e5:200e5:4' -> ('p_set', [50e5, 100e5, 150e5, 200e5]); 'p_set=50e5,1e7' -> list."""
     name, _, vals = spec.partition("=")
     if not name or not vals:
         raise ValueError(f"--grid {spec}: expected NAME=LO:HI:N or NAME=V1,V2,...")
@@ -173,9 +180,10 @@ def run_one(run_id: int, fmu_bytes: bytes, params: dict, fixed: dict, output_int
             start_values={**fixed, **params},
             input=fig.s1_input(),
             set_input_derivatives=True,
-            output=fig.OUTPUTS,
+            output=[*fig.OUTPUTS, "yo"],
         )
         row.update(fig.design_figures(res))
+        row["yo"] = float(res["yo"][0])
     except Exception as e:  # noqa: BLE001 - every failure is a row
         row["status"] = "error"
         text = f"{type(e).__name__}: {e}"
@@ -214,6 +222,7 @@ def run_chunk(items, fmu_bytes: bytes, fixed: dict, output_interval=OUTPUT_INTER
                 w = s1_runner.worker(fmu_bytes)
             t, res = w.run({**fixed, **params}, signals, output_interval, t_end)
             row.update(fig.design_figures({"time": t, **res}))
+            row["yo"] = w.yo
         except Exception as e:  # noqa: BLE001 - every failure is a row
             row["status"] = "error"
             text = f"{type(e).__name__}: {e}"
@@ -233,11 +242,51 @@ def run_chunk(items, fmu_bytes: bytes, fixed: dict, output_interval=OUTPUT_INTER
 
 # ---------------------------------------------------------------- the sweep
 
-def parameter_names(fmu_path) -> set:
+def parameter_types(fmu_path) -> dict:
+    """{name: FMI type} of the FMU's parameters (causality "parameter": the ones a run may set)."""
     from fmpy import read_model_description
 
     md = read_model_description(str(fmu_path))
-    return {v.name for v in md.modelVariables if v.causality == "parameter"}
+    return {v.name: v.type for v in md.modelVariables if v.causality == "parameter"}
+
+
+def parameter_names(fmu_path) -> set:
+    return set(parameter_types(fmu_path))
+
+
+def parse_value(name: str, text: str, types: dict):
+    """A --set value for the parameter `name`: a bool for a Boolean parameter (true/false/1/0),
+    else a float."""
+    if types.get(name) == "Boolean":
+        t = text.strip().lower()
+        if t in ("true", "1"):
+            return True
+        if t in ("false", "0"):
+            return False
+        raise ValueError(f"--set {name}={text}: a Boolean, true or false")
+    return float(text)
+
+
+def check_plan_names(swept, fixed: dict, types: dict) -> list:
+    """The problems with the names a study sweeps and fixes (empty: none): names that are not
+    parameters of the FMU, the calculated yo, a Boolean swept, yo_screw without the screw route."""
+    problems = []
+    names = [*swept, *fixed]
+    if "yo" in names:
+        problems.append("yo is calculated by the FMU from p_set and Q_set and cannot be set: sweep "
+                        "p_set (the set pressure [Pa]), or --set set_by_screw=true and sweep yo_screw [m]")
+    unknown = [n for n in names if n not in types and n != "yo"]
+    if unknown:
+        problems.append(f"not parameters of the FMU: {', '.join(unknown)}")
+    booleans = [n for n in swept if types.get(n) == "Boolean"]
+    if booleans:
+        problems.append(f"Boolean parameters cannot be swept (fix them with --set): {', '.join(booleans)}")
+    screw = fixed.get("set_by_screw", False) is True
+    if "yo_screw" in names and not screw:
+        problems.append("yo_screw acts only by the screw route: add --set set_by_screw=true")
+    if screw and "p_set" in swept:
+        problems.append("p_set is ignored by the screw route (set_by_screw=true): sweep yo_screw instead")
+    return problems
 
 
 def chunk_size(n_runs: int, n_workers: int) -> int:
@@ -412,14 +461,17 @@ def main(argv=None):
         grids = [parse_grid(g) for g in a.grid]
         plan = grid_plan(grids)
         swept = [g[0] for g in grids]
+    types = parameter_types(a.fmu)
     fixed = {}
     for kv in a.fixed:
         k, _, v = kv.partition("=")
-        fixed[k.strip()] = float(v)
-    known = parameter_names(a.fmu)
-    unknown = [n for n in [*swept, *fixed] if n not in known]
-    if unknown:
-        ap.error(f"not parameters of the FMU: {', '.join(unknown)}")
+        try:
+            fixed[k.strip()] = parse_value(k.strip(), v, types)
+        except ValueError as e:
+            ap.error(str(e))
+    problems = check_plan_names(swept, fixed, types)
+    if problems:
+        ap.error("; ".join(problems))
 
     t0 = time.perf_counter()
     rows = sweep(plan, a.fmu, fixed, a.scheduler, a.workers, not a.no_progress, a.output_interval,

@@ -13,9 +13,10 @@ figures of the design study, all SI:
             narrower d1 lifts the main stage first: docs/defaults.md).
 - p_crack_step  the rise of P over the output interval in which the cracking was seen: how
             well the sampled run resolves p_crack (P rises up to B Qp / V = 70 bar per ms once
-            the DCV is shut; measured at 1 ms samples 10, 23, 42 and 22 bar at the 50, 100,
-            200 and 315 bar settings), so p_crack and override are good to that only: at
-            200 bar the override comes out negative (-5 bar) within a 42 bar resolution.
+            the DCV is shut; measured at 1 ms samples 9, 23, 40 and 15 bar at the set
+            pressures p_set = 50, 100, 200 and 315 bar), so p_crack and override are good
+            to that only: at the default p_set = 100 bar the override comes out negative
+            (-5.8 bar) within a 23 bar resolution.
 - p_rated   P at the rated flow, 30 L/min (S1's Qp), settled: P(0.9 s).
 - override  p_rated - p_crack.
 - overshoot (P_peak - P(0.9)) / P(0.9), P_peak the largest P in (0.1, 0.5) s.

@@ -16,6 +16,10 @@ fmi2DoStep calls of 1 ms. What a run does per step is fixed before the loop:
   worker: the times and step sizes of the grid, the row addresses, the value references;
 - the figures are computed from the arrays afterwards (tools/figures.design_figures).
 
+The parameters of a run may be Real (fmi2SetReal) or Boolean (fmi2SetBoolean, e.g. the screw
+route's set_by_screw); the pilot precompression yo the FMU calculated is read back after
+initialisation (Worker.yo).
+
 Calls other than the two per step go through fmpy's FMU2Slave, so a failing call raises
 fmpy's FMICallException naming the function, and the FMU's messages are kept for the row.
 """
@@ -78,6 +82,10 @@ class Worker:
         self.md = md
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.parameters = {v.name for v in md.modelVariables if v.causality == "parameter"}
+        self.booleans = {v.name for v in md.modelVariables if v.type == "Boolean"}
+        #: the pilot precompression [m] of the last run, read back after initialisation (the
+        #: FMU calculates it from p_set and Q_set, or takes yo_screw by the screw route)
+        self.yo = float("nan")
         self.messages: list[str] = []
 
         def log(component, instance, status, category, message):
@@ -126,15 +134,21 @@ class Worker:
         in_vr = [self.vr[c] for c in names]
         schedule = input_schedule(signals, names, h, n)
         self.messages.clear()
+        self.yo = float("nan")
         fmu.reset()
         tol = self.md.defaultExperiment.tolerance if self.md.defaultExperiment else None
         fmu.setupExperiment(tolerance=None if tol is None else float(tol), startTime=0.0, stopTime=t_end)
-        if params:
-            fmu.setReal([self.vr[k] for k in params], [float(v) for v in params.values()])
+        flags = {k: bool(v) for k, v in params.items() if k in self.booleans}
+        reals = {k: float(v) for k, v in params.items() if k not in self.booleans}
+        if flags:
+            fmu.setBoolean([self.vr[k] for k in flags], list(flags.values()))
+        if reals:
+            fmu.setReal([self.vr[k] for k in reals], list(reals.values()))
         fmu.enterInitializationMode()
         _, u0, _ = schedule[0]
         fmu.setReal(in_vr, u0)
         fmu.exitInitializationMode()
+        self.yo = fmu.getReal([self.vr["yo"]])[0]
         comp = self._component
         do_step, get_real = self._do_step, self._get_real
         nout, true = ctypes.c_size_t(len(RECORDED)), ctypes.c_int(1)

@@ -4,7 +4,7 @@
 //! FMI 2.0 co-simulation state machine (an independent transcription of the
 //! standard's table) and of the layer's documented policy
 //! (`crates/fmi2-layer/src/instance/`) predicts each status; checked:
-//! - no crash, no fmi2Fatal, no fmi2Warning;
+//! - no crash, no fmi2Fatal, no fmi2Warning but the documented ones (cavitation, a set pressure above the rating);
 //! - illegal call sequence: fmi2Error, "illegal call sequence" logged;
 //! - bad arguments: fmi2Error, and every output unchanged (bit for bit);
 //! - a valid fmi2DoStep from a good state with ordinary inputs: fmi2OK, time t + h;
@@ -798,14 +798,25 @@ impl Fuzz {
         if std::env::var_os("FUZZ_TRACE").is_some() {
             eprintln!("{ctx}");
         }
-        assert!(
-            status != FATAL && status != fmi2Status::fmi2Warning,
-            "{ctx}: {records:?}"
-        );
+        assert!(status != FATAL, "{ctx}: {records:?}");
         let named = |st: fmi2Status| {
             records
                 .iter()
                 .any(|r| r.status == st as i32 && r.message.contains(name))
+        };
+        // The documented warnings (a call that succeeded): leaving the model's validity,
+        // a set pressure above the rating. Otherwise the call is judged as fmi2OK.
+        let status = if status == fmi2Status::fmi2Warning {
+            assert!(
+                named(fmi2Status::fmi2Warning)
+                    && records.iter().any(|r| {
+                        r.message.contains("cavitate") || r.message.contains("rated pressure")
+                    }),
+                "{ctx}: an undocumented warning: {records:?}"
+            );
+            OK
+        } else {
+            status
         };
         if status == ERROR {
             assert!(

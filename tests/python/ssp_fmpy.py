@@ -1,6 +1,6 @@
 """Running target/fmu/circuit.ssp with fmpy 0.3.32's fmpy.ssp.simulate_ssp, around its bugs.
 
-fmpy 0.3.32 (fmpy/ssp/simulation.py, fmpy/ssp/ssd.py) has two bugs that matter here, and labels
+fmpy 0.3.32 (fmpy/ssp/simulation.py, fmpy/ssp/ssd.py) has three bugs that matter here, and labels
 its results one step early:
 
 1. An input connector with no connection is wired to the source of the connection found for
@@ -9,10 +9,12 @@ its results one step early:
    an SSD that does not, rather than let the run go wrong silently.
 2. ParameterBindings are parsed (read_ssd reads the .ssv files) but never applied: only the
    `parameter_set` argument of simulate_ssp reaches the FMUs, with names qualified by the
-   component (`valve.yo`). `bindings` collects the bindings of SystemStructure.ssd or of a
+   component (`valve.p_set`). `bindings` collects the bindings of SystemStructure.ssd or of a
    variant .ssd (fmpy reads only SystemStructure.ssd; the variants of circuit.ssp differ from
    it in their bindings alone) and qualifies the names.
-3. A row of the result holds the outputs after the step from `time` to `time + h` under the
+3. A Boolean parameter value is applied as `value != 0.0` of the SSV's text, so "false" sets
+   true (set_value, "TODO: convert literals"); `bindings` turns the literals into 1.0 and 0.0.
+4. A row of the result holds the outputs after the step from `time` to `time + h` under the
    label `time`; `simulate` relabels it `time + h` and adds the start row (the FMUs' outputs
    at t0 are not recorded by fmpy; the columns are NaN there).
 """
@@ -70,6 +72,11 @@ def bindings(ssp, root):
                 for p in s.parameters:
                     name = f"{comp.get('name')}.{prefix}{p.name}"
                     p.name = name
+                    if p.type == "Boolean":  # bug 3
+                        literal = str(p.value).strip().lower()
+                        if literal not in ("true", "false", "1", "0"):
+                            raise ValueError(f"{name}: Boolean value {p.value!r}")
+                        p.value = 1.0 if literal in ("true", "1") else 0.0
                     values[name] = p
     return ParameterSet(name="bindings", parameters=list(values.values()))
 

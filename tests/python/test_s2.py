@@ -8,7 +8,7 @@ Qrv = Qts + Qtp + Ql exceeds 0.5 L/min (0.83 % of the 60 L/min rated flow; the l
 is 0.19 L/min at 315 bar, so the threshold is crossed by the pilot, not by leakage). Linearly
 interpolated between the 1 ms samples.
 
-Expected: increasing with the set pressure and linear in the solved yo, the pilot balance
+Expected: below each p_set (0.5 L/min is less than Q_set), increasing with it, and linear in the solved yo, the pilot balance
 P2 aP0 ~ ky yo giving a slope near ky / aP0 = 36.6 bar/mm. Tolerances: residual of a
 straight-line fit within 2 % of the span of the four cracking pressures; slope within 10 % of
 ky / aP0 (the jet force, the area aP(y) and the drops across the damping orifices at the
@@ -70,6 +70,8 @@ def test_s2_cracking_pressure_increasing_and_linear_in_yo(s2_runs):
             f"at 30 L/min rising {r['P'][i_30u] / BAR:7.2f}, falling {r['P'][i_30d] / BAR:7.2f} bar"
         )
     assert np.all(np.diff(pc) > 0), pc / BAR
+    # 0.5 L/min is below Q_set = 1 L/min on the same rising branch: cracking below p_set
+    assert np.all(pc < np.array(SETTINGS) * BAR), pc / BAR
     a, b, resid = util.linear_fit(yo, pc)
     span = pc[-1] - pc[0]
     slope_ref = util.KY / util.ap0()

@@ -1,16 +1,17 @@
 """target/fmu/circuit.ssp: the valve and the pump as an SSP 1.0 system (fmu-packaging/src/ssp.rs).
 
 The package is checked against the SSP 1.0 schemas fmpy ships, against both FMUs' model
-descriptions (connections, units, the yo of each setting), and by running it: libcosim
+descriptions (connections, units, the set pressure p_set of each parameter set), and by running it: libcosim
 (archive, unpacked folder, each variant) and fmpy's simulate_ssp (with the workarounds of
 ssp_fmpy.py) against the monolithic reference `circuit --av 0` (the SSP's default experiment
 has the DCV closed: the valve's av start value), within the coupling bound of
 test_cosim_circuit.py for the SSP's own step h: |dP| <= 2 h max|dP/dt|, |dQ| <= 2 h max|dQ/dt|
 over the reference run; and each setting in libcosim against the Rust Jacobi of the same
-exchange (`circuit --av 0 --jacobi h`).
+exchange (`circuit --av 0 --jacobi h`). The references take the pilot precompression yo the FMU
+solves from each set's p_set (read back from it), so that they run the valve the SSP runs.
 
 The step is the one packaging derives (docs/PUMP.md section 6): with the DCV closed the valve
-is shut until its pilot cracks (35, 49 and 63 ms into the run at 100, 200 and 315 bar), its
+is shut until its pilot cracks (tens of ms into the run, the later the higher p_set), its
 hose-valve mode is damped only by the hose (measured -5.4 +- 987i rad/s), and the exchange's
 loop lag takes about omega^2 h / 2 from it; at the circuit tests' h = 1e-4 s (49 1/s) the
 exchange grows the mode and the 315 bar run leaves the bound (1.01 of it, Rust Jacobi).
@@ -26,11 +27,12 @@ import numpy as np
 import pytest
 
 import ssp_fmpy
+import util
 from test_cosim_circuit import H, compare, run_circuit
 
 ROOT = Path(__file__).resolve().parents[2]
 SSP = ROOT / "target" / "fmu" / "circuit.ssp"
-SETTINGS = [100, 200, 315]
+SETTINGS = util.SETTINGS_BAR  # the data sheet's set pressures [bar], one parameter set each
 
 
 @pytest.fixture(scope="module")
@@ -66,14 +68,23 @@ def validate(xml_bytes, xsd):
     return doc
 
 
-def ssv_yo(ssp, setting):
+def ssv_p_set(ssp, setting):
+    """The one parameter of the set valve_<setting>bar.ssv: p_set [Pa] (its unit checked)."""
     with zipfile.ZipFile(ssp) as z:
         doc = validate(z.read(f"resources/valve_{setting}bar.ssv"), "SystemStructureParameterValues.xsd")
     (p,) = doc.findall("ssv:Parameters/ssv:Parameter", ssp_fmpy.NS)
-    assert p.get("name") == "yo"
+    assert p.get("name") == "p_set"
     real = p.find("ssv:Real", ssp_fmpy.NS)
-    assert real.get("unit") == "m"
+    assert real.get("unit") == "Pa"
     return float(real.get("value"))
+
+
+@pytest.fixture(scope="module")
+def set_yo(ssp, unzipdir, md):
+    """{setting: the yo [m] the valve FMU solves from that set's p_set} (None: the defaults)."""
+    out = {s: util.solved_yo(unzipdir, md, p_set=ssv_p_set(ssp, s)) for s in SETTINGS}
+    out[None] = util.solved_yo(unzipdir, md)
+    return out
 
 
 def test_archive_layout_and_schemas(ssp):
@@ -130,13 +141,19 @@ def test_connections_units_and_experiment(ssp, mds):
 
 
 @pytest.mark.parametrize("setting", SETTINGS)
-def test_yo_gives_the_static_cracking_pressure(ssp, mds, setting):
-    """Pilot poppet on its seat: ky yo = (P2 - Pt) aP0 at cracking, aP0 = pi dp^2 / 4 (docs/model.md
-    (19), (23)); the parameters from the packaged valve's model description."""
-    start = {v.name: float(v.start) for v in mds["valve"].modelVariables if v.type == "Real" and v.start}
-    ap0 = math.pi * start["dp"] ** 2 / 4
-    yo = ssv_yo(ssp, setting)
-    assert start["ky"] * yo / ap0 + start["Pt"] == pytest.approx(setting * 1e5, rel=1e-12)
+def test_each_parameter_set_is_a_set_pressure(ssp, mds, set_yo, setting):
+    """valve_<S>bar.ssv sets p_set = S bar exactly, in the unit of the valve's p_set (Pa), within
+    its range; the FMU solves a precompression from it inside yo's range, the larger the higher
+    the set pressure; the variant binds it."""
+    var = {v.name: v for v in mds["valve"].modelVariables}
+    assert var["p_set"].unit == "Pa" and var["p_set"].causality == "parameter"
+    p_set = ssv_p_set(ssp, setting)
+    assert p_set == setting * 1e5
+    assert 0 < p_set <= float(var["p_set"].max)
+    yo = set_yo[setting]
+    assert 0 < yo < float(var["yo"].max), yo
+    higher = [s for s in SETTINGS if s > setting]
+    assert all(set_yo[s] > yo for s in higher), set_yo
     root = ssp_fmpy.read_ssd_xml(ssp, f"valve_{setting}bar.ssd")
     (b,) = root.findall("ssd:System/ssd:Elements/ssd:Component/ssd:ParameterBindings/ssd:ParameterBinding",
                         ssp_fmpy.NS)
@@ -175,22 +192,23 @@ def step(ssp):
 
 
 @pytest.fixture(scope="module")
-def refs(ssp, tmp_path_factory):
-    """The monolithic reference with the DCV closed, at the valve's defaults and each setting."""
+def refs(ssp, set_yo, tmp_path_factory):
+    """The monolithic reference with the DCV closed, at the valve's defaults and each setting
+    (the yo the FMU solves from its p_set)."""
     tmp = tmp_path_factory.mktemp("circuit_ref")
-    out = {None: run_circuit(tmp, "--av", "0")}
+    out = {None: run_circuit(tmp, "--av", "0", "--set", f"yo={set_yo[None]!r}")}
     for s in SETTINGS:
-        out[s] = run_circuit(tmp, "--av", "0", "--set", f"yo={ssv_yo(ssp, s)!r}")
+        out[s] = run_circuit(tmp, "--av", "0", "--set", f"yo={set_yo[s]!r}")
     return out
 
 
 @pytest.fixture(scope="module")
-def jacobis(ssp, step, tmp_path_factory):
+def jacobis(ssp, step, set_yo, tmp_path_factory):
     """The same exchange as libcosim's (Jacobi at the SSP's step) without FMI or libcosim: the
     Rust co-simulation of the circuit binary, at each setting, on the reference grid."""
     h, every = step
     tmp = tmp_path_factory.mktemp("circuit_jacobi")
-    return {s: run_circuit(tmp, "--av", "0", "--jacobi", repr(h), "--set", f"yo={ssv_yo(ssp, s)!r}")[::every]
+    return {s: run_circuit(tmp, "--av", "0", "--jacobi", repr(h), "--set", f"yo={set_yo[s]!r}")[::every]
             for s in SETTINGS}
 
 
@@ -217,7 +235,8 @@ def test_libcosim_runs_each_setting_to_the_reference(ssp, unpacked, refs, jacobi
     of the monolithic reference over the whole run, and against the Rust Jacobi of the same
     exchange, P and Q within 1e-6 of their largest values (the tolerance of
     test_cosim_circuit.py's fmpy master against it: the integrators', rtol 1e-6); the settled
-    pressure lies above the static setting (the override at ~28-29 L/min)."""
+    pressure lies above the set pressure (the rising curve from Q_set = 1 L/min to the ~28-29
+    L/min the pump delivers) and within 25 % of it."""
     pytest.importorskip("libcosimpy")
     stop, h = ssp_fmpy.default_experiment(ssp_fmpy.read_ssd_xml(ssp))
     co = run_libcosim(unpacked / f"valve_{setting}bar.ssd", stop, h, step[1])
@@ -284,3 +303,75 @@ def test_fmpy_bugs_the_helper_works_around(ssp, tmp_path):
           f"{helped['valve.P'][-1] / 1e5:.2f} bar (bindings applied)")
     assert abs(plain["valve.P"][-1] - default["valve.P"][-1]) < 1e3
     assert helped["valve.P"][-1] > 200e5
+
+
+def every_parameter_ssv(md, name="valve_every_parameter"):
+    """A parameter set that writes every parameter of the valve (each variable of causality
+    "parameter", Real and Boolean) with its start value, as an SSP tool exporting a component's
+    whole parameterisation does. yo is a calculated parameter: not among them."""
+    rows = []
+    for v in md.modelVariables:
+        if v.causality != "parameter":
+            continue
+        assert v.type in ("Real", "Boolean"), (v.name, v.type)
+        assert v.start is not None, v.name
+        rows.append(f'    <ssv:Parameter name="{v.name}"><ssv:{v.type} value="{v.start}"/></ssv:Parameter>')
+    assert "yo" not in {v.name for v in md.modelVariables if v.causality == "parameter"}
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet version="1.0" name="{name}"
+  xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+  xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon">
+  <ssv:Parameters>
+{chr(10).join(rows)}
+  </ssv:Parameters>
+</ssv:ParameterSet>
+""", len(rows)
+
+
+@pytest.fixture(scope="module")
+def every_parameter_ssp(ssp, mds, tmp_path_factory):
+    """circuit.ssp with SystemStructure.ssd's valve bound to the every-parameter set (the
+    100 bar variant's system, its binding pointed at resources/valve_every_parameter.ssv)."""
+    text, n = every_parameter_ssv(mds["valve"])
+    validate(text.encode(), "SystemStructureParameterValues.xsd")
+    out = tmp_path_factory.mktemp("every_parameter") / "every_parameter.ssp"
+    with zipfile.ZipFile(ssp) as z, zipfile.ZipFile(out, "w") as w:
+        ssd = z.read("valve_100bar.ssd").decode()
+        assert ssd.count("resources/valve_100bar.ssv") == 1
+        ssd = ssd.replace("resources/valve_100bar.ssv", "resources/valve_every_parameter.ssv")
+        for item in z.infolist():
+            data = ssd.encode() if item.filename == "SystemStructure.ssd" else z.read(item)
+            w.writestr(item, data)
+        w.writestr("resources/valve_every_parameter.ssv", text)
+    return out, n
+
+
+T_EVERY = 0.1  # [s]: the DCV closed from rest, past the pilot's cracking
+
+
+def test_a_set_of_every_parameter_initialises_and_changes_nothing_in_libcosim(ssp, every_parameter_ssp, step):
+    """libcosim applies the binding that writes all of the valve's parameters (their start
+    values, 44 of them, p_set, Q_set, yo_screw and set_by_screw among them) before
+    initialisation: the system initialises without an error and runs as the package's own
+    SystemStructure.ssd (no binding), bit for bit."""
+    pytest.importorskip("libcosimpy")
+    path, n = every_parameter_ssp
+    print(f"{n} parameters written")
+    _, h = ssp_fmpy.default_experiment(ssp_fmpy.read_ssd_xml(ssp))
+    got = run_libcosim(path, T_EVERY, h, step[1])
+    ref = run_libcosim(ssp, T_EVERY, h, step[1])
+    print(f"P({T_EVERY} s) = {got['P'][-1] / 1e5:.4f} bar (package's {ref['P'][-1] / 1e5:.4f} bar)")
+    assert np.all(np.isfinite(got["P"][1:]))
+    assert np.array_equal(got["P"][1:], ref["P"][1:]) and np.array_equal(got["Q"][1:], ref["Q"][1:])
+
+
+def test_a_set_of_every_parameter_initialises_and_changes_nothing_in_fmpy(ssp, every_parameter_ssp):
+    """The same through fmpy's simulate_ssp (bindings applied by ssp_fmpy, Boolean literals
+    converted): initialises, and runs as the package's SystemStructure.ssd, bit for bit."""
+    path, _ = every_parameter_ssp
+    got = ssp_fmpy.simulate(path, stop_time=T_EVERY)
+    ref = ssp_fmpy.simulate(ssp, stop_time=T_EVERY)
+    assert len(ssp_fmpy.bindings(path, ssp_fmpy.read_ssd_xml(path)).parameters) == every_parameter_ssp[1]
+    assert np.all(np.isfinite(got["valve.P"][1:]))
+    assert np.array_equal(got["valve.P"][1:], ref["valve.P"][1:])
+    assert np.array_equal(got["pump.Q"][1:], ref["pump.Q"][1:])

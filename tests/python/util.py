@@ -114,6 +114,23 @@ def split_start(md, start):
     return reals, bools
 
 
+def solved_yo(unzipdir, md, **start):
+    """The pilot precompression yo [m] the FMU calculates for the parameters `start` (p_set,
+    Q_set, or the screw route's set_by_screw and yo_screw, and any other): read back in
+    initialisation mode (fmi2GetReal is not allowed before it), from a scratch instance."""
+    s = Slave(unzipdir, md, name="solved_yo")
+    try:
+        s.fmu.setupExperiment(startTime=0.0)
+        if start:
+            s.set(**start)
+        s.fmu.enterInitializationMode()
+        return s.get("yo")[0]
+    finally:
+        s.fmu.freeInstance()
+        if s._log_key is not None:
+            release_logger(s._log_key)
+
+
 def fix_fmpy_input_derivatives():
     """Work around a bug of fmpy 0.3.32 (fmpy/simulation.py, Input.__init__): the buffer for the
     input derivatives is allocated with 9 elements whatever the number of continuous inputs, so

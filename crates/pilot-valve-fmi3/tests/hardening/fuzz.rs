@@ -7,7 +7,8 @@
 //! per-state lists for the functions called here) and of the layer's
 //! documented policy (`crates/fmi3-layer/src/instance/`) predicts each status;
 //! checked:
-//! - no crash, no fmi3Fatal, no fmi3Warning;
+//! - no crash, no fmi3Fatal, no fmi3Warning but the documented ones (cavitation, a set
+//!   pressure above the rating);
 //! - illegal call sequence: fmi3Error, "illegal call sequence" logged;
 //! - bad arguments: fmi3Error, and every output unchanged (bit for bit);
 //! - a valid fmi3DoStep with ordinary inputs: fmi3OK at t + h (or at the
@@ -665,16 +666,29 @@ impl Fuzz {
         if std::env::var_os("FUZZ_TRACE").is_some() {
             eprintln!("{ctx}");
         }
-        assert!(
-            status != FATAL && status != fmi3Status::fmi3Warning,
-            "{ctx}: {records:?}"
-        );
+        assert!(status != FATAL, "{ctx}: {records:?}");
+        let warning = fmi3Status::fmi3Warning;
         if !logging {
             assert!(
-                records.iter().all(|r| r.status == ERROR),
+                records.iter().all(|r| r.status == ERROR || r.status == warning),
                 "{ctx}: logged with logging off: {records:?}"
             );
         }
+        // The documented warnings (a call that succeeded): leaving the model's validity,
+        // a set pressure above the rating. Otherwise the call is judged as fmi3OK.
+        let status = if status == warning {
+            assert!(
+                records.iter().any(|r| {
+                    r.status == warning
+                        && r.message.starts_with(name)
+                        && (r.message.contains("cavitate") || r.message.contains("rated pressure"))
+                }),
+                "{ctx}: an undocumented warning: {records:?}"
+            );
+            OK
+        } else {
+            status
+        };
         if status == ERROR {
             assert!(
                 records

@@ -76,6 +76,9 @@ impl Valve {
             let control = hook(self);
             self.in_step = false;
             if reached {
+                let sim = self.sim_mut()?;
+                let (t, x, u) = (sim.t(), *sim.state(), sim.inputs());
+                self.check_validity(t, &x, &u);
                 return Ok(());
             }
             if let StepControl::ReturnAt(at) = control {

@@ -43,6 +43,7 @@ impl FmiModel for Valve {
             run: Run::Setup(Interface::CoSimulation),
             initial_cache: std::cell::RefCell::new(None::<InitialCache>),
             in_step: false,
+            cavitation_warned: false,
             setting_cache: std::cell::RefCell::new(None),
             vouched: std::cell::Cell::new(None),
             warning: None,
@@ -255,7 +256,10 @@ impl FmiModel for Valve {
                 x[i]
             )));
         }
-        self.me_run_mut()?.x = State::from_column_slice(x);
+        let m = self.me_run_mut()?;
+        m.x = State::from_column_slice(x);
+        let (t, x, u) = (m.t, m.x, m.inputs);
+        self.check_validity(t, &x, &u);
         Ok(())
     }
 
@@ -332,6 +336,9 @@ impl FmiModel for Valve {
         let t_end = t + h;
         sim.advance_to(t_end).map_err(|e| {
             ModelError::discard(format!("integration failed at t = {} s: {e}", sim.t()))
-        })
+        })?;
+        let (x, u) = (*sim.state(), sim.inputs());
+        self.check_validity(t_end, &x, &u);
+        Ok(())
     }
 }

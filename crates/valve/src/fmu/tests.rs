@@ -808,3 +808,26 @@ fn precheck_reals_agrees_with_setting_each_value_in_turn() {
         "{vouched} vouched, {refused} refused"
     );
 }
+
+/// Leaving the model's validity (a pressure below -1 bar gauge) is a warning the first
+/// time, naming the pressure and the likely cause; the run goes on.
+#[test]
+fn a_negative_pump_flow_warns_once_of_cavitation_and_runs_on() {
+    let mut v = running();
+    v.set_real(md::VR_Qp, -1e-4, Phase::Running).unwrap();
+    let mut warnings = Vec::new();
+    for k in 0..50 {
+        v.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        warnings.extend(v.take_warning());
+    }
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    let w = &warnings[0];
+    assert!(w.contains("P = ") && w.contains("cavitate") && w.contains("Qp"), "{w}");
+    assert!(v.get_real(md::VR_P).unwrap() < -1e5);
+    // Within the validity: no warning.
+    let mut ok = running();
+    for k in 0..50 {
+        ok.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        assert_eq!(ok.take_warning(), None);
+    }
+}

@@ -79,7 +79,15 @@ pub struct Valve {
     /// A warning for the host's log, taken by the layer after the call.
     #[serde(skip)]
     pub(super) warning: Option<String>,
+    /// The run has left the model's validity (a pressure below [`P_VALID_MIN`]) and
+    /// the warning was given: it is given once per instance.
+    #[serde(skip)]
+    pub(super) cavitation_warned: bool,
 }
+
+/// Lowest pressure the model describes [Pa, gauge]: -1 bar, vacuum. Below it the oil
+/// would cavitate, which the model leaves out.
+pub const P_VALID_MIN: f64 = -1e5;
 
 /// A solved precompression (or the error), and what it was solved from.
 #[derive(Clone, Debug)]
@@ -195,6 +203,31 @@ impl Valve {
                 Ok((x, model::outputs(&p, &x, &self.inputs)))
             }
         }
+    }
+
+    /// After a step or a new state: the first time a pressure is below
+    /// [`P_VALID_MIN`], a warning naming it and the likely cause.
+    pub(super) fn check_validity(&mut self, t: f64, x: &State, u: &Inputs) {
+        if self.cavitation_warned {
+            return;
+        }
+        let names = ["P", "P1", "P2"];
+        let Some(i) = (0..3).find(|&i| x[i] < P_VALID_MIN) else {
+            return;
+        };
+        let cause = if u.Qp < 0.0 {
+            format!("the pump flow Qp = {:.4e} m3/s is negative: the pump draws oil out of the valve", u.Qp)
+        } else if u.Pt < P_VALID_MIN {
+            format!("the tank pressure Pt = {:.2} bar is below vacuum", u.Pt / 1e5)
+        } else {
+            "the valve opened to tank faster than the pump refills it".to_string()
+        };
+        self.cavitation_warned = true;
+        self.warning = Some(format!(
+            "at t = {t} s {} = {:.2} bar (gauge) is below -1 bar: the oil would cavitate, which the model does not describe, so the results are outside its validity from here on; likely cause: {cause} (said once per instance)",
+            names[i],
+            x[i] / 1e5
+        ));
     }
 
     /// The validated parameters (an error names the offending parameter), with
