@@ -421,7 +421,7 @@
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="V" valueReference="231" causality="parameter" variability="fixed" initial="exact"
-      description="Inlet cavity volume, (1); must be > 0">
+      description="Inlet volume, (1): the valve's inlet cavity and the line from the pump, lumped (subtract the volume of a line modelled outside the FMU); must be > 0">
       <Real declaredType="Volume" unit="m3" start="1e-4" min="0"/>
     </ScalarVariable>
     <!-- index 50 -->

@@ -23,7 +23,6 @@ pub struct Sheet {
     s1: Csv,
     events: Csv,
     figures: Csv,
-    targets: Csv,
 }
 
 fn load(dir: &Path, name: &str) -> Result<Csv, String> {
@@ -48,7 +47,6 @@ impl Sheet {
             s1: load(dir, "s1_transient.csv")?,
             events: load(dir, "transient_events.csv")?,
             figures: load(dir, "figures.csv")?,
-            targets: load(dir, "targets.csv")?,
         })
     }
 
@@ -82,7 +80,7 @@ impl Sheet {
 
 const B64: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
-fn base64(bytes: &[u8]) -> String {
+pub(crate) fn base64(bytes: &[u8]) -> String {
     let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
     for chunk in bytes.chunks(3) {
         let b = [
@@ -459,30 +457,6 @@ fn figures_table(sheet: &Sheet) -> Result<String, String> {
     Ok(h)
 }
 
-fn targets_table(sheet: &Sheet) -> Result<String, String> {
-    let (t, met, m) = (
-        sheet.targets.text("target")?,
-        sheet.targets.text("met")?,
-        sheet.targets.text("measured")?,
-    );
-    let mut h = String::from(
-        "<table class=\"sheet\"><tr><th>target</th><th>met</th><th>measured</th></tr>\n",
-    );
-    for i in 0..t.len() {
-        let ok = met[i] == "true";
-        let _ = writeln!(
-            h,
-            "<tr><td>{}</td><td class=\"{}\">{}</td><td>{}</td></tr>",
-            escape(t[i]),
-            if ok { "met" } else { "missed" },
-            if ok { "yes" } else { "NO" },
-            escape(m[i])
-        );
-    }
-    h.push_str("</table>\n");
-    Ok(h)
-}
-
 /// Rows of the nonlinear checks that did not decay (empty: every one decayed).
 fn undamped(sheet: &Sheet) -> Result<Vec<String>, String> {
     let c = &sheet.nonlinear;
@@ -533,8 +507,6 @@ pub fn section(sheet: &Sheet, number: usize) -> Result<String, String> {
         );
     }
     h.push_str(&s1_plots(sheet)?);
-    h.push_str("<h3>Design targets</h3>\n");
-    h.push_str(&targets_table(sheet)?);
     Ok(h)
 }
 
@@ -576,11 +548,6 @@ mod tests {
             "scenario,event,t_s,P_bar\nS1,dcv_closing,0.1,7\nS1,pilot_lifts,0.115,99\n",
         );
         write(&dir, "figures.csv", "figure,setting_bar,value,unit\ndefault_setting,,100,bar\noverride_rising,100.0,3.0,%\n");
-        write(
-            &dir,
-            "targets.csv",
-            "target,met,margin,measured\nT3 stability,false,-0.3,\"0.05 at 100 bar, 120 L/min\"\n",
-        );
         let sheet = Sheet::load(&dir).unwrap();
         let h = section(&sheet, 9).unwrap();
         assert_eq!(
@@ -590,7 +557,8 @@ mod tests {
         );
         assert!(h.contains("3.0 %"));
         assert!(h.contains("limit cycle of y, 0.30 um"));
-        assert!(h.contains(">NO<") && h.contains("0.05 at 100 bar, 120 L/min"));
+        // The least damping ratio at the setting; the design targets are not on the page.
+        assert!(h.contains("0.050") && !h.contains("T3 stability"));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

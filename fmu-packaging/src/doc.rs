@@ -2,6 +2,7 @@
 //! paper's equation numbers), the variable tables generated from modelDescription.xml, and the
 //! S1 scenario plots drawn from the Rust scenario runner's CSV. Self-contained: inline CSS and SVG.
 
+use crate::guide;
 use crate::plot::{escape, svg_line_plot, Series, Table};
 use crate::variables::Variable;
 use std::fmt::Write as _;
@@ -183,21 +184,6 @@ table.sheet td:not(:first-child) {{ text-align: right; }} td.met {{ color: #1761
 <p>{desc}</p>
 <p>FMI {fmi} FMU (Co-Simulation and Model Exchange, one binary), model identifier <code>pilot_valve</code>, version {ver}, GUID <code>{guid}</code>.
 Binaries: {binaries}.</p>
-<p>The model is documented in the project's <code>docs/model.md</code> (equations, parameters,
-scenarios) and its defaults in <code>docs/defaults.md</code>; this page repeats the equations
-and adds what was computed when this FMU was packaged: the <a href="#datasheet">data sheet</a>
-and the scenario plots.</p>
-<h2 id="setting">Setting the valve</h2>
-<p>Set the valve by the pressure on its nameplate: <code>p_set</code> [Pa; shown in bar] is the
-inlet pressure (gauge, tank at 0) at which the valve passes <code>Q_set</code> [m3/s; default
-1 L/min] at rest, flow rising. The FMU solves the pilot spring precompression <code>yo</code> (a
-calculated parameter: read it, never set it) from the pair when initialisation ends, and again when
-either is set during a run (Co-Simulation: at that call; Model Exchange: in Event Mode). A pair the
-valve cannot reach (with <code>yo</code> from 0 to 20 mm, the pilot inside its stroke, a stable
-equilibrium at <code>Q_set</code>) is an error naming the reachable range, and the last good pair
-stays; above the rated 315 bar the FMU warns. With fmpy:
-<code>simulate_fmu("pilot_valve.fmu", start_values={{"p_set": 200e5}})</code>. To set the spring
-itself (precompression studies): <code>set_by_screw = true</code> and <code>yo_screw</code> [m].</p>
 "##,
         name = escape(get("modelName")),
         desc = escape(get("description")),
@@ -206,7 +192,20 @@ itself (precompression studies): <code>set_by_screw = true</code> and <code>yo_s
         guid = escape(get("guid")),
         binaries = escape(get("binaries")),
     );
-    h.push_str(EQUATIONS);
+    h.push_str(&guide::what_it_is(&crate::datasheet::base64(&crate::icon::valve_png())));
+    h.push_str(&guide::connecting(vars));
+    h.push_str(&guide::setting());
+    match datasheet {
+        Some(sheet) => h.push_str(sheet),
+        None => h.push_str(
+            "<h2 id=\"datasheet\">4. Data sheet</h2>\n<p class=\"note\">Not computed in this build.</p>\n",
+        ),
+    }
+    h.push_str(&guide::limits());
+    h.push_str(&guide::quirks());
+    // The equations, one level down under their own heading.
+    h.push_str("<h2 id=\"equations\">7. Equations</h2>\n");
+    h.push_str(&EQUATIONS.replace("<h2", "<h3").replace("</h2>", "</h3>"));
 
     let head = |var: bool| {
         format!(
@@ -276,9 +275,6 @@ itself (precompression studies): <code>set_by_screw = true</code> and <code>yo_s
              characteristic of the data sheet; the rising and falling branches differ by the friction hysteresis.</p>\n",
         );
         h.push_str(&s2_plot(s2)?);
-    }
-    if let Some(sheet) = datasheet {
-        h.push_str(sheet);
     }
     h.push_str("</body></html>\n");
     Ok(h)

@@ -14,6 +14,7 @@ mod deliver;
 mod dl;
 mod doc;
 mod fmi3;
+mod guide;
 mod heatmap;
 mod host;
 mod host3;
@@ -215,7 +216,7 @@ fn datasheet_section(target: &Path, fmu_dir: &Path) -> Res<String> {
         t0.elapsed().as_secs_f64()
     ));
     let sheet = datasheet::Sheet::load(&dir)?;
-    datasheet::section(&sheet, 11)
+    datasheet::section(&sheet, 4)
 }
 
 fn write_zip(path: &Path, entries: &[(&str, &[u8], u32)]) -> Res<()> {

@@ -48,7 +48,7 @@ named_values! {
         Cc2 = 0.64, "1", Coefficient, fixed, "Pilot jet contraction coefficient, (21); in (0, 1]";
         a2 = 2.5e-7, "m2", Positive, fixed, "Flow area across the poppet guide, damping force (20); must be > 0";
         cy = 21.0, "N.s/m", NonNegative, fixed, "Added linear pilot damping (0: (20) alone), (20); must be >= 0";
-        V = 1e-4, "m3", Positive, fixed, "Inlet cavity volume, (1); must be > 0";
+        V = 1e-4, "m3", Positive, fixed, "Inlet volume, (1): the valve's inlet cavity and the line from the pump, lumped (subtract the volume of a line modelled outside the FMU); must be > 0";
         V1 = 5.5e-6, "m3", Above(V1_MIN), fixed, "First cavity volume (above the main piston), (15); must be > As xmax";
         V2 = 2.3e-6, "m3", Positive, fixed, "Second cavity volume (pilot chamber), (17); must be > 0";
         kl = 1e-13, "m3/(s.Pa)", NonNegative, fixed, "Inlet-to-tank leakage coefficient, Ql = kl (P - Pt), (5); must be >= 0";
