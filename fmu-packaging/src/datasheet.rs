@@ -420,8 +420,8 @@ fn figures_table(sheet: &Sheet) -> Result<String, String> {
             "S1: 2 % settled after the DCV is shut",
             1,
         ),
-        ("s1_pilot_lifts_at", "S1: pilot lifts at", 2),
-        ("s1_main_stage_lifts_at", "S1: main stage lifts at", 2),
+        ("s1_pilot_lifts_at", "S1 (fast loading, not a setting): P when the pilot has lifted 1 um", 2),
+        ("s1_main_stage_lifts_at", "S1 (fast loading): P when the main stage has lifted 1 um", 2),
         (
             "s1_pilot_lead",
             "S1: pilot opens ahead of the main stage by",

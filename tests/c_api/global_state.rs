@@ -1,4 +1,4 @@
-//! No global mutable state in the valve's cdylib (README, Guarantees: Threads).
+//! No global mutable state in the valve's cdylib (docs/GUARANTEES.md, instances independent).
 
 #[path = "../common/global_state.rs"]
 mod check;

@@ -1,4 +1,4 @@
-//! README, "Limits of the model": the seated parts penetrate their seats by
+//! docs/USING.md, "Limits of the model": the seated parts penetrate their seats by
 //! their spring preload over the stop stiffness `kc` (x = -2.38 um; y = -1.15 um
 //! at the 100 bar setting, -3.84 um at 315 bar), measured through the FMU: the
 //! steady state (steady_init) of the valve at rest (no pump flow, the DCV
@@ -26,7 +26,7 @@ fn seated_penetration_at_rest_is_the_preload_over_kc() {
         assert!(p.abs() < 1e-6, "P = {p} at rest");
         assert!((x / (-kx * xoo / (kc + kx)) - 1.0).abs() < 1e-9, "x = {x}");
         assert!((y / (-ky * yo / (kc + ky)) - 1.0).abs() < 1e-9, "y = {y}");
-        // The README's figures, to the digits printed.
+        // The figures of docs/USING.md, to the digits printed.
         assert_eq!(format!("{:.2}", x * 1e6), "-2.38");
         assert_eq!(format!("{:.2}", y * 1e6), format!("{:.2}", y_readme * 1e6));
         unsafe { fmi2FreeInstance(c) };

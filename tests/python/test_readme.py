@@ -1,4 +1,4 @@
-"""README.md's variable tables (section "Variables") against the packaged model description:
+"""docs/VARIABLES.md's variable tables (section "Variables") against the packaged model description:
 every input, output and parameter has one row, and each row's value reference, causality or
 variability, start value, unit (display unit) and description are the XML's. Regenerate the
 rows with `python tests/python/test_readme.py --write` after changing modelDescription/."""
@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-README = ROOT / "README.md"
+README = ROOT / "docs" / "VARIABLES.md"
 FMU = ROOT / "target" / "fmu" / "pilot_valve.fmu"
 ROW = re.compile(r"^\| `([^`]+)` \| (\d+) \|")
 

@@ -1,4 +1,4 @@
-//! The FMI 2.0 edition's guarantees on the FMI 3.0 binary, where the README
+//! The FMI 2.0 edition's guarantees on the FMI 3.0 binary, where docs/GUARANTEES.md
 //! says they hold for both:
 //! - the integrator's step limit (500,000 attempts per call) reached for real
 //!   (a chattering pilot, cy = 10 N s/m, DCV shut, one 30 s step): fmi3Discard
@@ -16,7 +16,7 @@ use crate::support::*;
 #[path = "../../../../tests/common/global_state.rs"]
 mod global_state;
 
-/// No global mutable state in the FMI 3.0 binary either (README, Guarantees: Threads).
+/// No global mutable state in the FMI 3.0 binary either (docs/GUARANTEES.md, instances independent).
 #[test]
 #[cfg_attr(
     windows,

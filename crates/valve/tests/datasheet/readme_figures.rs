@@ -1,20 +1,19 @@
-//! The README's table of the default valve's data sheet ("The default valve and its data
-//! sheet") is the computed data sheet, to the digits printed: every number of each row's
-//! value cell, in order, against the figure it names. These are regression pins of the
-//! README (the figures are the project's own model); the design targets they show are held
+//! The table of docs/DATASHEET.md (the default valve's data sheet) is the computed data
+//! sheet, to the digits printed: every number of each row's value cell, in order, against the figure it names. These are regression pins of the
+//! document (the figures are the project's own model); the design targets they show are held
 //! with their margins by `targets.rs`, and the engine by the independent routes of the
 //! other files here.
 
 use super::common::{sheet, BAR, LPM};
 
-const README: &str = include_str!("../../../../README.md");
+const DOC: &str = include_str!("../../../../docs/DATASHEET.md");
 
-/// The numbers of the value cell of the README row starting with `| <label>`.
+/// The numbers of the value cell of the document's row starting with `| <label>`.
 fn row(label: &str) -> Vec<String> {
-    let line = README
+    let line = DOC
         .lines()
         .find(|l| l.starts_with(&format!("| {label}")))
-        .unwrap_or_else(|| panic!("README has no row {label:?}"));
+        .unwrap_or_else(|| panic!("docs/DATASHEET.md has no row {label:?}"));
     let cell = line.split('|').nth(2).expect("a value cell");
     let mut out = Vec::new();
     let mut cur = String::new();
@@ -40,13 +39,13 @@ fn check(label: &str, figures: &[f64]) {
     assert_eq!(
         shown.len(),
         figures.len(),
-        "{label}: README numbers {shown:?}"
+        "{label}: document numbers {shown:?}"
     );
     for (s, &x) in shown.iter().zip(figures) {
         assert_eq!(
             &as_shown(x, s),
             s,
-            "{label}: README says {s}, the data sheet {x}"
+            "{label}: docs/DATASHEET.md says {s}, the data sheet {x}"
         );
     }
 }
@@ -73,7 +72,7 @@ fn the_readme_data_sheet_table_is_the_computed_data_sheet() {
     );
 
     let t1 = s.s1.as_ref().expect("S1");
-    assert!(t1.pilot_first(), "README: the pilot lifts first in S1");
+    assert!(t1.pilot_first(), "docs/DATASHEET.md: the pilot lifts first in S1");
     check(
         "S1 (30 L/min",
         &[
@@ -89,13 +88,13 @@ fn the_readme_data_sheet_table_is_the_computed_data_sheet() {
     // Settled before the closing ramp ends reads "before", after it "after".
     let word = if t1.settle_after_shut < 0.0 { "before the DCV" } else { "after the DCV" };
     assert!(
-        README.lines().any(|l| l.starts_with("| S1 (30 L/min") && l.contains(word)),
-        "README's S1 row should say {word:?}"
+        DOC.lines().any(|l| l.starts_with("| S1 (30 L/min") && l.contains(word)),
+        "docs/DATASHEET.md's S1 row should say {word:?}"
     );
     let t3 = s.s3.as_ref().expect("S3 computed").as_ref().expect("S3");
     assert!(
         !t3.pilot_first(),
-        "README: the main stage lifts first in S3"
+        "docs/DATASHEET.md: the main stage lifts first in S3"
     );
     check(
         "S3 (the DCV shut",
