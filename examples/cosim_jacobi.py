@@ -16,6 +16,10 @@ pump's 0.05 s start-up ramp, DCV closing over 0.1-0.12 s and reopening over 1.0-
 
     python examples/cosim_jacobi.py [--valve FMU] [--pump FMU | --pump-standin] [--h 1e-4]
                                     [--t-end 1.5] [--csv out.csv] [--png out.png] [--hold-av]
+                                    [--p-set 200]
+
+`--p-set` sets the valve by its set pressure [bar] (the FMU solves its pilot precompression yo
+from it; yo itself is calculated and cannot be set).
 
 `--pump-standin` replaces pump_circuit.fmu by a Python object with the same variables
 (PumpStandIn: the equations (P0)-(P3) of docs/PUMP.md integrated with RK4 substeps), so the
@@ -264,6 +268,9 @@ def main(argv=None):
     ap.add_argument("--h", type=float, default=1e-4, help="communication step [s]")
     ap.add_argument("--t-end", type=float, default=T_END)
     ap.add_argument("--hold-av", action="store_true", help="hold av over each step")
+    ap.add_argument("--p-set", type=float, default=None,
+                    help="the valve's set pressure p_set [bar] (at its Q_set, 1 L/min; the FMU solves the "
+                         "pilot precompression yo from it; default: the FMU's, 100 bar)")
     ap.add_argument("--csv", default="cosim_jacobi.csv")
     ap.add_argument("--png", default="cosim_jacobi.png")
     a = ap.parse_args(argv)
@@ -271,7 +278,8 @@ def main(argv=None):
     if not a.pump_standin and not Path(a.pump).is_file():
         sys.exit(f"{a.pump} is missing (cargo run --release -p fmu-packaging builds it); try --pump-standin")
     t0 = time.perf_counter()
-    data = run_jacobi(a.valve, pump, a.h, a.t_end, av_slopes=not a.hold_av)
+    valve_params = None if a.p_set is None else {"p_set": a.p_set * 1e5}
+    data = run_jacobi(a.valve, pump, a.h, a.t_end, av_slopes=not a.hold_av, valve_params=valve_params)
     el = time.perf_counter() - t0
     write_csv(data, a.csv)
     plot(data, a.png)

@@ -96,7 +96,9 @@ pub fn settings(valve: &Model) -> Res<Vec<Setting>> {
                 name: format!("valve_{bar}bar"),
                 p_set,
                 description: format!(
-                    "Set pressure p_set = {bar} bar: the valve passes Q_set = {:.3} L/min at                      {bar} bar (gauge, tank at 0) on the rising branch; {} solves its pilot                      precompression yo from it",
+                    "Set pressure p_set = {bar} bar: the valve passes Q_set = {:.3} L/min at {bar} bar \
+                     (gauge, tank at 0) on the rising branch; {} solves its pilot precompression \
+                     yo from it",
                     q_set * 60_000.0,
                     valve.model_name
                 ),
@@ -426,6 +428,7 @@ mod tests {
         assert_eq!(bars, [50.0, 100.0, 200.0, 315.0]);
         assert_eq!(s[1].name, "valve_100bar");
         assert!(s[1].description.contains("1.000 L/min"), "{}", s[1].description);
+        assert!(!s[1].description.contains("  "), "{}", s[1].description);
     }
 
     #[test]

@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+import util
 from me_probe import FLOWS, MEProbe
 from oracle import samples, valve
 from oracle.params import FIRST_SET, VARIANT, Params
@@ -40,8 +41,10 @@ CASES = {"defaults": {}, "first_set": FIRST_SET, "variant": VARIANT}
 def case(request, unzipdir, md):
     """(name, oracle parameters, states, inputs, FMU derivatives, FMU flows) of one set."""
     name = request.param
-    p = Params.from_model_description(md, **CASES[name])
-    probe = MEProbe(unzipdir, md, start=CASES[name], name=f"oracle_{name}")
+    start = util.by_screw(CASES[name])  # a yo the valve is defined by: the screw route
+    probe = MEProbe(unzipdir, md, start=start, name=f"oracle_{name}")
+    # the oracle takes the yo the FMU uses (solved from p_set for the defaults)
+    p = Params.from_model_description(md, **{**CASES[name], "yo": probe.get(["yo"])[0]})
     try:
         s, u = samples.random_points(p, N, seed=16)
         der, out = probe.evaluate(s, u)

@@ -6,7 +6,9 @@ communication steps) must follow it within 0.01 bar on P, P1 and P2 at every 1 m
 Runs: S1 with the defaults (the ramps followed inside each step: set_input_derivatives, so the
 FMU sees the same piecewise-linear av(t) as the oracle), S3 with the defaults (av steps at
 0.1 s and 1.0 s, set between steps), and S1 with the first parameter set and the variant of
-oracle/params.py. The oracle runs at rtol 1e-7, atol 1e-7 times each state's scale
+oracle/params.py (those two define the valve by its precompression yo: the FMU gets it by the
+screw route, set_by_screw and yo_screw; the defaults' yo is the one the FMU solves from the
+default p_set, read back from it for the oracle). The oracle runs at rtol 1e-7, atol 1e-7 times each state's scale
 (integrate.ATOL_SCALE: 0.01 Pa on the pressures); `test_oracle_is_converged` bounds its own
 error on each S1 run by the change to rtol 1e-8 (measured 1.8e-6 bar with the defaults), which
 must stay below a twentieth of the tolerance. The runs are cached per module.
@@ -40,15 +42,24 @@ CASES = {"defaults": {}, "first_set": FIRST_SET, "variant": VARIANT}
 RTOL = 1e-7
 
 
+def fmu_start(case):
+    """The FMU's start values of a case: its yo by the screw route."""
+    return util.by_screw(CASES[case])
+
+
 @pytest.fixture(scope="module")
-def oracle(md):
-    """oracle(case, av, rtol) -> P, P1, P2 (3, 1501) of one oracle run, computed once."""
+def oracle(unzipdir, md):
+    """oracle(case, av, rtol) -> P, P1, P2 (3, 1501) of one oracle run, computed once; the
+    oracle's yo is the FMU's (read back)."""
     runs = {}
 
     def get(case, av, rtol=RTOL):
         key = (case, tuple(av), rtol)
         if key not in runs:
-            runs[key] = run_oracle(md, av, rtol, **CASES[case])
+            yo = util.solved_yo(unzipdir, md, **fmu_start(case))
+            if "yo" in CASES[case]:
+                assert yo == CASES[case]["yo"], (case, yo)  # the screw route takes it as given
+            runs[key] = run_oracle(md, av, rtol, **{**CASES[case], "yo": yo})
         return runs[key]
 
     return get
@@ -102,7 +113,7 @@ def compare(name, got, ref):
 
 @pytest.mark.parametrize("case", list(CASES))
 def test_s1_follows_the_oracle(unzipdir, md, oracle, case):
-    got, t = fmu_s1(unzipdir, md, **CASES[case])
+    got, t = fmu_s1(unzipdir, md, **fmu_start(case))
     assert np.allclose(t, GRID, rtol=0, atol=1e-9)
     compare(f"S1 {case}", got, oracle(case, S1_AV))
 

@@ -37,10 +37,11 @@ def row(v):
 
 
 def section(text):
-    """(start, end) line indices of the section "### Variables" up to the next heading."""
+    """(start, end) line indices of the section "### Variables" up to the next heading (or the
+    end of the file)."""
     lines = text.splitlines()
     a = lines.index("### Variables")
-    b = next(i for i in range(a + 1, len(lines)) if lines[i].startswith("#"))
+    b = next((i for i in range(a + 1, len(lines)) if lines[i].startswith("#")), len(lines))
     return lines, a, b
 
 

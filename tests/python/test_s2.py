@@ -8,11 +8,11 @@ Qrv = Qts + Qtp + Ql exceeds 0.5 L/min (0.83 % of the 60 L/min rated flow; the l
 is 0.19 L/min at 315 bar, so the threshold is crossed by the pilot, not by leakage). Linearly
 interpolated between the 1 ms samples.
 
-Expected: below each p_set (0.5 L/min is less than Q_set), increasing with it, and linear in the solved yo, the pilot balance
-P2 aP0 ~ ky yo giving a slope near ky / aP0 = 36.6 bar/mm. Tolerances: residual of a
-straight-line fit within 2 % of the span of the four cracking pressures; slope within 10 % of
-ky / aP0 (the jet force, the area aP(y) and the drops across the damping orifices at the
-crossing make the rest).
+Expected: below each p_set (0.5 L/min is less than Q_set), increasing with it, and linear in
+the solved yo, the pilot balance P2 aP0 ~ ky yo giving a slope near ky / aP0 = 36.6 bar/mm.
+Tolerances: residual of a straight-line fit within 2 % of the span of the four cracking
+pressures; slope within 10 % of ky / aP0 (the jet force, the area aP(y) and the drops across
+the damping orifices at the crossing make the rest).
 """
 
 import numpy as np

@@ -160,6 +160,17 @@ def test_each_parameter_set_is_a_set_pressure(ssp, mds, set_yo, setting):
     assert b.get("source") == f"resources/valve_{setting}bar.ssv"
 
 
+def test_parameter_set_descriptions_read_as_prose(ssp):
+    """Each set's description (what a user sees of it in an SSP tool) names its set pressure and
+    Q_set, and is one line of prose: no line break, no run of blanks (a source line continued
+    inside a string literal leaves its indentation in the text)."""
+    with zipfile.ZipFile(ssp) as z:
+        for s in SETTINGS:
+            d = validate(z.read(f"resources/valve_{s}bar.ssv"), "SystemStructureParameterValues.xsd").get("description")
+            assert f"{s} bar" in d and "Q_set" in d, d
+            assert "  " not in d and "\n" not in d, repr(d)
+
+
 def run_libcosim(path, t_end, h, every=1):
     """Steps the execution built from `path` (.ssp, folder or .ssd) with its own algorithm and
     step h; P of the valve and Q of the pump after every `every` steps."""
@@ -337,8 +348,9 @@ def every_parameter_ssp(ssp, mds, tmp_path_factory):
     out = tmp_path_factory.mktemp("every_parameter") / "every_parameter.ssp"
     with zipfile.ZipFile(ssp) as z, zipfile.ZipFile(out, "w") as w:
         ssd = z.read("valve_100bar.ssd").decode()
-        assert ssd.count("resources/valve_100bar.ssv") == 1
-        ssd = ssd.replace("resources/valve_100bar.ssv", "resources/valve_every_parameter.ssv")
+        binding = 'source="resources/valve_100bar.ssv"'
+        assert ssd.count(binding) == 1
+        ssd = ssd.replace(binding, 'source="resources/valve_every_parameter.ssv"')
         for item in z.infolist():
             data = ssd.encode() if item.filename == "SystemStructure.ssd" else z.read(item)
             w.writestr(item, data)
@@ -350,8 +362,8 @@ T_EVERY = 0.1  # [s]: the DCV closed from rest, past the pilot's cracking
 
 
 def test_a_set_of_every_parameter_initialises_and_changes_nothing_in_libcosim(ssp, every_parameter_ssp, step):
-    """libcosim applies the binding that writes all of the valve's parameters (their start
-    values, 44 of them, p_set, Q_set, yo_screw and set_by_screw among them) before
+    """libcosim applies the binding that writes all of the valve's parameters (every one at its
+    start value, p_set, Q_set, yo_screw and set_by_screw among them) before
     initialisation: the system initialises without an error and runs as the package's own
     SystemStructure.ssd (no binding), bit for bit."""
     pytest.importorskip("libcosimpy")

@@ -36,6 +36,10 @@ class Params:
             for v in md.modelVariables
             if v.causality == "parameter" and v.type == "Real"
         }
+        # yo is a calculated parameter (the FMU solves it from p_set and Q_set; no start
+        # value): the caller gives it, the value read back from the FMU
+        calculated = {v.name for v in md.modelVariables if v.causality == "calculatedParameter"}
+        values.update({k: float(overrides.pop(k)) for k in list(overrides) if k in calculated})
         return cls(values).with_values(**overrides)
 
     def with_values(self, **overrides) -> "Params":

@@ -197,10 +197,16 @@ impl Params {
                 .iter()
                 .find(|s| s.name == e.name)
                 .map_or("", |s| s.unit);
+            // Pressures and flows also in the units a data sheet gives them.
+            let shown = match unit {
+                "Pa" => format!(" (the value is {} bar)", e.value / 1e5),
+                "m3/s" => format!(" (the value is {} L/min)", e.value * 60_000.0),
+                _ => String::new(),
+            };
             ParamError {
                 name: e.name.to_string(),
                 value: e.value,
-                reason: format!("{} [{unit}]", e.reason),
+                reason: format!("{} [{unit}]{shown}", e.reason),
             }
         })?;
         Ok(Params {
