@@ -109,9 +109,18 @@ pub fn package(
     icon: &[u8],
     wanted: &[&'static Platform],
 ) -> Res<PathBuf> {
-    let built = platforms::build(root, target, "pilot_valve_fmi3", "pilot_valve_fmi3", wanted)?;
+    let built = platforms::build(
+        root,
+        target,
+        "pilot_valve_fmi3",
+        "pilot_valve_fmi3",
+        &checked.model_identifier,
+        wanted,
+    )?;
+    // FMI 3.0 has a folder per CPU (x86_64-darwin, aarch64-darwin): no universal file.
     let binaries: Vec<Binary> = built
         .into_iter()
+        .filter(|b| b.platform.in_fmi3())
         .map(|b| Binary {
             platform: b.platform,
             bytes: b.bytes,

@@ -9,6 +9,7 @@
 
 mod archive;
 mod csv;
+mod darwin;
 mod datasheet;
 mod deliver;
 mod dl;
@@ -18,6 +19,7 @@ mod heatmap;
 mod host;
 mod host3;
 mod icon;
+mod macho;
 mod model;
 mod model3;
 mod platforms;
@@ -245,7 +247,14 @@ fn run() -> Res<PathBuf> {
 
     let platforms = platforms::selected()?;
     let t0 = Instant::now();
-    let bins = platforms::build(&root, &target, "pilot_valve", "pilot_valve", &platforms)?;
+    let bins = platforms::build(
+        &root,
+        &target,
+        "pilot_valve",
+        "pilot_valve",
+        "pilot_valve",
+        &platforms,
+    )?;
     if root.join(SCENARIOS_RS).exists() {
         cargo(
             &root,

@@ -1,7 +1,8 @@
 //! The platforms the FMU binaries are built for: the Rust target of each, the binary's name,
-//! its folder in an FMI 2.0 archive (`binaries/linux64`, `binaries/win64`) and in an FMI 3.0
-//! archive (`binaries/x86_64-linux`, `x86_64-windows`, `aarch64-linux`), and the build of a
-//! package's cdylib for each selected platform.
+//! its folder in an FMI 2.0 archive (`binaries/linux64`, `binaries/win64`, `binaries/darwin64`)
+//! and in an FMI 3.0 archive (`binaries/x86_64-linux`, `x86_64-windows`, `aarch64-linux`,
+//! `x86_64-darwin`, `aarch64-darwin`), and the build of a package's cdylib for each selected
+//! platform.
 //!
 //! A cross target is built by the first route that is installed (scripts/cross/setup.sh
 //! installs them): (1) the rustup toolchain's own standard library for the target
@@ -12,6 +13,14 @@
 //! message, and the test command's platform stages fail in CI (`CI=true`) when a required
 //! platform's binary is missing from the archive.
 //!
+//! macOS (`darwin.rs`): the two darwin targets are linked by the toolchain's own `rust-lld` as
+//! ld64.lld against the libSystem stubs of PyPI's `ziglang` (in `.venv`, tests/python/
+//! requirements.txt), with the route `rustup target add` only. Each binary is read back
+//! (`macho.rs`) before it is kept: exports exactly the linux64 binary's functions, system
+//! libraries only, install name `@rpath/<modelIdentifier>.dylib`, minos 11.0, a valid ad-hoc
+//! signature on arm64; a binary that fails is an error, not a skip. FMI 2.0 has one folder,
+//! `darwin64`, for both CPUs: a universal file of the two slices, made when both were built.
+//!
 //! Selection, for iterating on one platform: `FMU_PLATFORMS=linux64` (comma-separated; FMI 2.0
 //! names, FMI 3.0 names or Rust targets) or `cargo run --release -p fmu-packaging --
 //! --platforms linux64`. Default: all. `FMU_CROSS_ROUTE=rustup|debian` forces one route.
@@ -19,7 +28,7 @@
 //! Every built binary is also copied to `target/fmu/binaries/<FMI 3.0 folder>/<id>.<ext>`,
 //! where the test scripts and the FMI 3.0 packaging find it.
 
-use super::{step, Res};
+use super::{darwin, step, Res};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -44,6 +53,9 @@ pub struct Platform {
     pub host: bool,
     /// A release without this platform is broken (the importers that users have need it).
     pub required: bool,
+    /// A macOS target: linked by `rust-lld` (no gcc), checked by `macho.rs`, and one slice of
+    /// the FMI 2.0 universal `darwin64` binary.
+    pub darwin: bool,
 }
 
 pub const LINUX64: Platform = Platform {
@@ -56,6 +68,7 @@ pub const LINUX64: Platform = Platform {
     gcc: "cc",
     host: true,
     required: true,
+    darwin: false,
 };
 
 pub const WIN64: Platform = Platform {
@@ -68,6 +81,7 @@ pub const WIN64: Platform = Platform {
     gcc: "x86_64-w64-mingw32-gcc",
     host: false,
     required: true,
+    darwin: false,
 };
 
 pub const AARCH64_LINUX: Platform = Platform {
@@ -80,10 +94,58 @@ pub const AARCH64_LINUX: Platform = Platform {
     gcc: "aarch64-linux-gnu-gcc",
     host: false,
     required: false,
+    darwin: false,
 };
 
-/// Every platform, in packaging order.
-pub const ALL: [&Platform; 3] = [&LINUX64, &WIN64, &AARCH64_LINUX];
+pub const X86_64_DARWIN: Platform = Platform {
+    triple: "x86_64-apple-darwin",
+    about: "x86_64 macOS 11 or later",
+    fmi2_dir: None,
+    fmi3_dir: "x86_64-darwin",
+    prefix: "lib",
+    suffix: ".dylib",
+    gcc: "",
+    host: false,
+    required: true,
+    darwin: true,
+};
+
+pub const AARCH64_DARWIN: Platform = Platform {
+    triple: "aarch64-apple-darwin",
+    about: "Apple silicon (arm64) macOS 11 or later",
+    fmi2_dir: None,
+    fmi3_dir: "aarch64-darwin",
+    prefix: "lib",
+    suffix: ".dylib",
+    gcc: "",
+    host: false,
+    required: true,
+    darwin: true,
+};
+
+/// FMI 2.0's `darwin64`: not built itself but made of the two darwin slices (a universal file,
+/// which FMI 2.0 importers on Apple silicon and on Intel Macs both load); no FMI 3.0 folder.
+pub const DARWIN64: Platform = Platform {
+    triple: "universal2-apple-darwin",
+    about: "macOS 11 or later, x86_64 and arm64 in one universal binary",
+    fmi2_dir: Some("darwin64"),
+    fmi3_dir: "",
+    prefix: "lib",
+    suffix: ".dylib",
+    gcc: "",
+    host: false,
+    required: true,
+    darwin: true,
+};
+
+/// Every platform that is built, in packaging order (`DARWIN64` follows from the last two).
+pub const ALL: [&Platform; 5] = [
+    &LINUX64,
+    &WIN64,
+    &AARCH64_LINUX,
+    &X86_64_DARWIN,
+    &AARCH64_DARWIN,
+];
 
 impl Platform {
     /// The names a user may select it by.
@@ -91,6 +153,13 @@ impl Platform {
         self.fmi2_dir
             .into_iter()
             .chain([self.fmi3_dir, self.triple])
+            .chain(self.darwin.then_some("darwin64"))
+    }
+
+    /// FMI 3.0 has a folder for it (all but the universal `darwin64`).
+    #[must_use]
+    pub fn in_fmi3(&self) -> bool {
+        !self.fmi3_dir.is_empty()
     }
 
     /// Where this platform's binary goes in an FMI 2.0 archive, if FMI 2.0 has a folder for it.
@@ -228,11 +297,39 @@ fn route(p: &Platform) -> Result<Route, String> {
 }
 
 /// `cargo build --release --lib -p <package>` for `p`; returns the file cargo wrote.
-fn build_one(root: &Path, target: &Path, package: &str, lib: &str, p: &Platform) -> Res<PathBuf> {
+fn build_one(
+    root: &Path,
+    target: &Path,
+    package: &str,
+    lib: &str,
+    model_identifier: &str,
+    p: &Platform,
+) -> Res<PathBuf> {
     let file = format!("{}{lib}{}", p.prefix, p.suffix);
     if p.host {
         super::cargo(root, &["build", "--release", "--lib", "-p", package])?;
         return Ok(target.join("release").join(file));
+    }
+    if p.darwin {
+        if std::env::var("FMU_CROSS_ROUTE").is_ok_and(|r| r == "debian") {
+            return Err("FMU_CROSS_ROUTE=debian: macOS has the rustup route only".into());
+        }
+        let tc = darwin::toolchain(root, target, rustup_has(p.triple), p.triple)?;
+        let mut cmd = darwin::command(&tc, package, p, model_identifier);
+        step(&format!(
+            "{}: rustup's standard library, linked by {} against {}: {cmd:?}",
+            p.fmi3_dir,
+            tc.lld.display(),
+            tc.sdk.display()
+        ));
+        let status = cmd
+            .current_dir(root)
+            .status()
+            .map_err(|e| format!("cannot run {:?}: {e}", cmd.get_program()))?;
+        if !status.success() {
+            return Err(format!("the {} build failed ({status})", p.triple));
+        }
+        return Ok(target.join(p.triple).join("release").join(file));
     }
     let route = route(p)?;
     let linker_var = format!(
@@ -301,21 +398,41 @@ fn loud(lines: &[String]) {
     eprintln!("{bar}\n");
 }
 
-/// Builds `package`'s cdylib (`lib` is its library name, also the FMU's modelIdentifier) for
-/// each platform in `wanted` that can be built here, copies each to `target/fmu/binaries/`.
-/// The host build failing is an error; a cross platform that cannot be built is skipped
-/// with a loud message.
+fn keep(target: &Path, p: &'static Platform, lib: &str, bytes: Vec<u8>, what: &str) -> Res<Binary> {
+    let dir = target
+        .join("fmu/binaries")
+        .join(p.fmi2_dir.filter(|_| !p.in_fmi3()).unwrap_or(p.fmi3_dir));
+    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let path = dir.join(format!("{lib}{}", p.suffix));
+    std::fs::write(&path, &bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    step(&format!(
+        "{what}: {} ({} bytes)",
+        path.display(),
+        bytes.len()
+    ));
+    Ok(Binary { platform: p, bytes })
+}
+
+/// Builds `package`'s cdylib (`lib` is its library name; `model_identifier` the FMU's, which
+/// names the binary in the archive) for each platform in `wanted` that can be built here,
+/// copies each to `target/fmu/binaries/`. The host build failing is an error; a cross
+/// platform that cannot be built is skipped with a loud message. A darwin binary that fails
+/// `darwin::check` is an error (never shipped); when both darwin slices were built, the
+/// universal `DARWIN64` file of the two is added (`target/fmu/binaries/darwin64/`).
 pub fn build(
     root: &Path,
     target: &Path,
     package: &str,
     lib: &str,
+    model_identifier: &str,
     wanted: &[&'static Platform],
 ) -> Res<Vec<Binary>> {
     let mut built = Vec::new();
+    let mut expected = None;
+    let mut darwin_time = 0.0;
     for &p in wanted {
         let t0 = std::time::Instant::now();
-        let file = match build_one(root, target, package, lib, p) {
+        let file = match build_one(root, target, package, lib, model_identifier, p) {
             Ok(f) => f,
             Err(e) if !p.host => {
                 loud(&[
@@ -334,31 +451,68 @@ pub fn build(
             Err(e) => return Err(e),
         };
         let bytes = super::read(&file)?;
-        let dir = target.join("fmu/binaries").join(p.fmi3_dir);
-        std::fs::create_dir_all(&dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-        let path = dir.join(format!("{lib}{}", p.suffix));
-        std::fs::write(&path, &bytes)
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-        step(&format!(
-            "{package} for {}: {} ({} bytes, {:.1} s)",
+        if p.darwin {
+            if expected.is_none() {
+                expected = Some(darwin::expected_exports(root, target, package, lib)?);
+            }
+            let exp = expected.as_ref().expect("set above");
+            let reports = darwin::check(&bytes, p, exp, model_identifier).map_err(|e| {
+                format!(
+                    "{package} for {} fails its checks, not shipped: {e}",
+                    p.fmi3_dir
+                )
+            })?;
+            step(&format!(
+                "{package} for {} checked: {}",
+                p.fmi3_dir,
+                darwin::summary(&reports)
+            ));
+            darwin_time += t0.elapsed().as_secs_f64();
+        }
+        let what = format!(
+            "{package} for {} ({:.1} s)",
             p.fmi3_dir,
-            path.display(),
-            bytes.len(),
             t0.elapsed().as_secs_f64()
-        ));
-        built.push(Binary { platform: p, bytes });
+        );
+        built.push(keep(target, p, lib, bytes, &what)?);
+    }
+    let slice = |q: &Platform| {
+        built
+            .iter()
+            .find(|b| b.platform == q)
+            .map(|b| b.bytes.as_slice())
+    };
+    match (slice(&X86_64_DARWIN), slice(&AARCH64_DARWIN)) {
+        (Some(x), Some(a)) => {
+            let fat = super::macho::universal(&[x, a])?;
+            let exp = expected.as_ref().expect("set by the darwin slices");
+            let reports = darwin::check(&fat, &DARWIN64, exp, model_identifier)
+                .map_err(|e| format!("{package} for darwin64 fails its checks: {e}"))?;
+            step(&format!(
+                "{package} for darwin64 (universal) checked: {}",
+                darwin::summary(&reports)
+            ));
+            let what = format!("{package} for darwin64, universal x86_64 + arm64 (darwin build and checks {darwin_time:.1} s)");
+            built.push(keep(target, &DARWIN64, lib, fat, &what)?);
+        }
+        (None, None) => {}
+        _ if wanted.iter().filter(|p| p.darwin).count() == 2 => {} // the missing one said SKIPPED
+        _ => step(&format!(
+            "{package}: no darwin64 (FMI 2.0) binary: it needs both darwin slices, \
+             FMU_PLATFORMS named one"
+        )),
     }
     Ok(built)
 }
 
-/// The platforms of `wanted` that FMI 2.0 has a folder for.
+/// The platforms of `wanted` that an FMI 2.0 binary is made of: those FMI 2.0 has a folder
+/// for, and the darwin slices of the universal `darwin64`.
 #[must_use]
 pub fn fmi2_only(wanted: &[&'static Platform]) -> Vec<&'static Platform> {
     wanted
         .iter()
         .copied()
-        .filter(|p| p.fmi2_dir.is_some())
+        .filter(|p| p.fmi2_dir.is_some() || p.darwin)
         .collect()
 }
 
@@ -379,7 +533,7 @@ pub fn fmi2_entries<'a>(
     if entries.is_empty() {
         return Err(format!(
             "no FMI 2.0 binary of {model_identifier} was built (FMU_PLATFORMS/--platforms \
-             must name linux64 or win64)"
+             must name linux64, win64 or darwin64)"
         ));
     }
     Ok(entries)
@@ -446,7 +600,28 @@ mod tests {
     }
 
     #[test]
-    fn fmi2_has_no_aarch64_folder() {
-        assert_eq!(fmi2_only(&ALL), vec![&LINUX64, &WIN64]);
+    fn fmi2_has_no_aarch64_linux_folder_and_one_darwin64_of_both_slices() {
+        assert_eq!(
+            fmi2_only(&ALL),
+            vec![&LINUX64, &WIN64, &X86_64_DARWIN, &AARCH64_DARWIN]
+        );
+        assert_eq!(X86_64_DARWIN.fmi2_path("p"), None);
+        assert_eq!(
+            DARWIN64.fmi2_path("pilot_valve").as_deref(),
+            Some("binaries/darwin64/pilot_valve.dylib")
+        );
+        assert!(!DARWIN64.in_fmi3() && AARCH64_DARWIN.in_fmi3());
+        assert_eq!(
+            AARCH64_DARWIN.fmi3_path("pilot_valve"),
+            "binaries/aarch64-darwin/pilot_valve.dylib"
+        );
+        assert_eq!(
+            parse_selection("darwin64").unwrap(),
+            vec![&X86_64_DARWIN, &AARCH64_DARWIN]
+        );
+        assert_eq!(
+            parse_selection("aarch64-darwin").unwrap(),
+            vec![&AARCH64_DARWIN]
+        );
     }
 }

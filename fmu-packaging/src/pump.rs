@@ -10,7 +10,14 @@ use std::path::{Path, PathBuf};
 
 /// Builds and writes the pump FMU for `platforms`; returns its path.
 pub fn package(root: &Path, target: &Path, platforms: &[&'static Platform]) -> Res<PathBuf> {
-    let bins = platforms::build(root, target, "pump_circuit", "pump_circuit", platforms)?;
+    let bins = platforms::build(
+        root,
+        target,
+        "pump_circuit",
+        "pump_circuit",
+        "pump_circuit",
+        platforms,
+    )?;
     let xml_path = root.join("pump_circuit/modelDescription.xml");
     let xml = read(&xml_path)?;
     crate::variables::read(
