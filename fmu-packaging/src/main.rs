@@ -1,9 +1,11 @@
 //! `cargo run --release -p fmu-packaging`: builds the `pilot_valve` cdylib in release and writes
 //! `target/fmu/pilot_valve.fmu` (modelDescription.xml, binaries/linux64/pilot_valve.so,
 //! documentation/index.html, model.png, reference results), with binaries/win64/pilot_valve.dll
-//! beside it; the FMI 3.0 edition `target/fmu/fmi3/pilot_valve.fmu` (`fmi3`, binaries for
-//! x86_64-linux, x86_64-windows, aarch64-linux, terminalsAndIcons/icon.png, reference results
-//! from its x86_64-linux binary: `reference3`); the pump FMU (`pump`). Binary-only FMUs: no
+//! and binaries/darwin64/pilot_valve.dylib (universal x86_64 + arm64) beside it; the FMI 3.0
+//! edition `target/fmu/fmi3/pilot_valve.fmu` (`fmi3`, binaries for x86_64-linux,
+//! x86_64-windows, aarch64-linux, x86_64-darwin, aarch64-darwin, terminalsAndIcons/icon.png,
+//! reference results from its x86_64-linux binary: `reference3`); the pump FMU (`pump`,
+//! linux64, win64, darwin64). Binary-only FMUs: no
 //! sources/. Then the S1 cross-check folder and circuit.ssp (deliver.rs). Which platforms:
 //! `platforms.rs` (`FMU_PLATFORMS=linux64` or `-- --platforms linux64`).
 
