@@ -72,3 +72,89 @@ fn s1_held_is_the_fmi2_run_bit_for_bit() {
     let p = three[899][0] / 1e5;
     assert!((p - 109.26).abs() < 0.55, "P(0.9 s) = {p} bar");
 }
+
+/// Every Real of the FMI 2.0 run of S1 after each 1 ms step, in the
+/// description's order (the bit-identity record of `s1_bits_dump`).
+fn s1_reals_fmi2(h: f64, t_end: f64) -> Vec<Vec<f64>> {
+    use valve::scenario::s1_inputs;
+    let host = fmi2_test_host::Host::new();
+    let c = host.instantiate_with(
+        fmi2::fmi2Instantiate,
+        fmi2Type::fmi2CoSimulation,
+        md::GUID,
+        "s1-fmi2",
+        false,
+    );
+    let ok = fmi2Status::fmi2OK;
+    let vrs = reals();
+    let n = (t_end / h).round() as usize;
+    let mut out = Vec::with_capacity(n);
+    unsafe {
+        assert_eq!(fmi2::fmi2SetupExperiment(c, 1, 1e-6, 0.0, 1, t_end), ok);
+        assert_eq!(fmi2::fmi2EnterInitializationMode(c), ok);
+        for k in 0..n {
+            let t = k as f64 * h;
+            let u = s1_inputs(t);
+            let v = [u.av, u.Qp, u.Pt];
+            assert_eq!(fmi2::fmi2SetReal(c, INPUTS.as_ptr(), 3, v.as_ptr()), ok);
+            if k == 0 {
+                assert_eq!(fmi2::fmi2ExitInitializationMode(c), ok);
+            }
+            assert_eq!(fmi2::fmi2DoStep(c, t, h, 1), ok);
+            let mut x = vec![0.0; vrs.len()];
+            assert_eq!(fmi2::fmi2GetReal(c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()), ok);
+            out.push(x);
+        }
+        fmi2::fmi2FreeInstance(c);
+    }
+    out
+}
+
+/// The FMI 3.0 binary's run of S1 as [`s1_reals_fmi2`].
+fn s1_reals_fmi3(host: &Host, h: f64, t_end: f64) -> Vec<Vec<f64>> {
+    use valve::scenario::s1_inputs;
+    let c = instantiate_cs(host, "s1", None);
+    enter_init(c, 1e-6, Some(t_end));
+    let vrs = reals();
+    let n = (t_end / h).round() as usize;
+    let mut out = Vec::with_capacity(n);
+    for k in 0..n {
+        let t = k as f64 * h;
+        let u = s1_inputs(t);
+        assert_eq!(set_all(c, &INPUTS, &[u.av, u.Qp, u.Pt]), OK);
+        if k == 0 {
+            exit_init(c);
+        }
+        assert_eq!(step(c, t, h).0, OK);
+        out.push(get_all(c, &vrs));
+    }
+    unsafe { (api().fmi3FreeInstance)(c) };
+    out
+}
+
+/// With `PV_S1_DUMP=<file>`: every Real of S1 through both layers, one line
+/// per step as hexadecimal bits, written to that file, so that a change of the
+/// layers can be checked to leave every bit of the results as it was
+/// (compare the files of two commits). Without the variable it does nothing.
+#[test]
+fn s1_bits_dump() {
+    let Some(path) = std::env::var_os("PV_S1_DUMP") else {
+        return;
+    };
+    let end = valve::scenario::S1_END;
+    let mut text = String::new();
+    let runs = [
+        ("fmi2", s1_reals_fmi2(1e-3, end)),
+        ("fmi3", s1_reals_fmi3(&Host::new(), 1e-3, end)),
+    ];
+    for (name, rows) in runs {
+        for (k, row) in rows.iter().enumerate() {
+            text.push_str(&format!("{name} {k}"));
+            for v in row {
+                text.push_str(&format!(" {:016x}", v.to_bits()));
+            }
+            text.push('\n');
+        }
+    }
+    std::fs::write(path, text).unwrap();
+}
