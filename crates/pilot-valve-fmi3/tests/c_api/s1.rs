@@ -143,9 +143,13 @@ fn s1_bits_dump() {
     };
     let end = valve::scenario::S1_END;
     let mut text = String::new();
+    let two = s1_reals_fmi2(1e-3, end);
+    let states: Vec<[f64; NX]> = run_s1_fmi2(1e-3, end);
     let runs = [
-        ("fmi2", s1_reals_fmi2(1e-3, end)),
+        ("fmi2", two),
         ("fmi3", s1_reals_fmi3(&Host::new(), 1e-3, end)),
+        ("me2", me_derivatives_fmi2(&states)),
+        ("me3", me_derivatives_fmi3(&states)),
     ];
     for (name, rows) in runs {
         for (k, row) in rows.iter().enumerate() {
@@ -157,4 +161,55 @@ fn s1_bits_dump() {
         }
     }
     std::fs::write(path, text).unwrap();
+}
+
+/// Model Exchange: the derivatives at each state of `states` (time 1 ms per row).
+fn me_derivatives_fmi2(states: &[[f64; NX]]) -> Vec<Vec<f64>> {
+    let host = fmi2_test_host::Host::new();
+    let c = host.instantiate_with(
+        fmi2::fmi2Instantiate,
+        fmi2Type::fmi2ModelExchange,
+        md::GUID,
+        "me-fmi2",
+        false,
+    );
+    let ok = fmi2Status::fmi2OK;
+    let mut out = Vec::with_capacity(states.len());
+    unsafe {
+        assert_eq!(fmi2::fmi2SetupExperiment(c, 1, 1e-6, 0.0, 0, 0.0), ok);
+        assert_eq!(fmi2::fmi2EnterInitializationMode(c), ok);
+        assert_eq!(fmi2::fmi2ExitInitializationMode(c), ok);
+        assert_eq!(fmi2::fmi2EnterContinuousTimeMode(c), ok);
+        for (k, x) in states.iter().enumerate() {
+            assert_eq!(fmi2::fmi2SetTime(c, k as f64 * 1e-3), ok);
+            assert_eq!(fmi2::fmi2SetContinuousStates(c, x.as_ptr(), NX), ok);
+            let mut dx = vec![0.0; NX];
+            assert_eq!(fmi2::fmi2GetDerivatives(c, dx.as_mut_ptr(), NX), ok);
+            out.push(dx);
+        }
+        fmi2::fmi2FreeInstance(c);
+    }
+    out
+}
+
+/// [`me_derivatives_fmi2`] through the FMI 3.0 binary.
+fn me_derivatives_fmi3(states: &[[f64; NX]]) -> Vec<Vec<f64>> {
+    let host = Host::new();
+    let c = instantiate_me(&host, "me-fmi3");
+    let a = api();
+    let mut out = Vec::with_capacity(states.len());
+    unsafe {
+        assert_eq!((a.fmi3EnterInitializationMode)(c, fmi3True, 1e-6, 0.0, fmi3False, 0.0), OK);
+        exit_init(c);
+        assert_eq!((a.fmi3EnterContinuousTimeMode)(c), OK);
+        for (k, x) in states.iter().enumerate() {
+            assert_eq!((a.fmi3SetTime)(c, k as f64 * 1e-3), OK);
+            assert_eq!((a.fmi3SetContinuousStates)(c, x.as_ptr(), NX), OK);
+            let mut dx = vec![0.0; NX];
+            assert_eq!((a.fmi3GetContinuousStateDerivatives)(c, dx.as_mut_ptr(), NX), OK);
+            out.push(dx);
+        }
+        (a.fmi3FreeInstance)(c);
+    }
+    out
 }
