@@ -22,85 +22,15 @@
 
 #![allow(clippy::missing_safety_doc)] // the module's "# Safety" section covers every function
 
-use super::instance::{CallResult, Failure, Instance};
+use super::instance::Instance;
 use super::state::Call;
 use super::types::*;
 use fmi_core::FmiModel;
-use std::ffi::{c_char, CStr};
-use std::fmt;
+use fmi_layer_core::ffi::{instance, utf8};
+use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// The instance behind `c`, if it looks like a live one (non-NULL, aligned,
-/// magic field set).
-unsafe fn instance<'a, M: FmiModel>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
-    let p = c.cast::<Instance<M>>();
-    if p.is_null() || !p.is_aligned() {
-        return None;
-    }
-    // `Instance` is `repr(C)` with the magic `u64` first: read it before
-    // making a reference.
-    if unsafe { p.cast::<u64>().read() } != Instance::<M>::MAGIC {
-        return None;
-    }
-    let inst = unsafe { &mut *p };
-    inst.is_live().then_some(inst)
-}
-
-/// Run `f` on the instance behind `c` (see the module rules).
-unsafe fn with<M: FmiModel>(
-    c: fmi2Component,
-    call: Call,
-    args: fmt::Arguments<'_>,
-    f: impl FnOnce(&mut Instance<M>) -> CallResult,
-) -> fmi2Status {
-    let outcome = catch_unwind(AssertUnwindSafe(|| match unsafe { instance::<M>(c) } {
-        Some(inst) => inst.run(call, args, f),
-        None => fmi2Status::fmi2Error,
-    }));
-    outcome.unwrap_or(fmi2Status::fmi2Fatal)
-}
-
-/// [`fmi_core::ffi::input`] with the layer's error.
-unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
-    unsafe { fmi_core::ffi::input(p, n, what) }.map_err(Failure::error)
-}
-
-/// [`fmi_core::ffi::output`] with the layer's error.
-unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
-    unsafe { fmi_core::ffi::output(p, n, what) }.map_err(Failure::error)
-}
-
-/// [`fmi_core::ffi::out_ref`] with the layer's error.
-unsafe fn out_ref<'a, T>(p: *mut T, what: &str) -> CallResult<&'a mut T> {
-    unsafe { fmi_core::ffi::out_ref(p, what) }.map_err(Failure::error)
-}
-
-/// `Some(x)` as `x`, `None` as `undefined` (for call traces).
-struct Defined(Option<f64>);
-
-impl fmt::Display for Defined {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.0 {
-            Some(x) => write!(f, "{x}"),
-            None => f.write_str("undefined"),
-        }
-    }
-}
-
-unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a CStr> {
-    (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) })
-}
-
-/// The strings of a host array of `fmi2String` (each non-NULL).
-unsafe fn c_strings<'a>(p: *const fmi2String, n: usize, what: &str) -> CallResult<Vec<&'a CStr>> {
-    let ptrs = unsafe { input(p, n, what)? };
-    ptrs.iter()
-        .enumerate()
-        .map(|(i, &s)| {
-            unsafe { c_str(s) }.ok_or_else(|| Failure::error(format!("`{what}[{i}]` is NULL")))
-        })
-        .collect()
-}
+fmi_layer_core::layer_ffi!(Instance, fmi2Status);
 
 // ------------------------------------------------------------------- common
 
@@ -168,7 +98,7 @@ pub unsafe extern "C" fn instantiate<M: FmiModel>(
 /// (also Fatal). NULL or unrecognised pointers are ignored.
 pub unsafe extern "C" fn free_instance<M: FmiModel>(c: fmi2Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        if let Some(inst) = unsafe { instance::<M>(c) } {
+        if let Some(inst) = unsafe { instance::<Instance<M>>(c) } {
             inst.logger().debug(
                 super::logging::LogCategory::All,
                 format_args!("fmi2FreeInstance()"),
@@ -197,7 +127,7 @@ pub unsafe extern "C" fn setup_experiment<M: FmiModel>(
                 Defined(tol),
                 Defined(stop)
             ),
-            |i| i.setup_experiment(tol, start_time, stop),
+            |i| i.setup_experiment(tol, start_time, stop, false),
         )
     }
 }
@@ -284,15 +214,7 @@ pub unsafe extern "C" fn set_string<M: FmiModel>(
         with::<M>(c, Call::SetString, format_args!("nvr={nvr}"), |i| {
             let vr = input(vr, nvr, "vr")?;
             let strings = c_strings(value, nvr, "value")?;
-            let texts = strings
-                .iter()
-                .enumerate()
-                .map(|(k, s)| {
-                    s.to_str().map_err(|_| {
-                        Failure::error(format!("value[{k}] (vr {}) is not UTF-8", vr[k]))
-                    })
-                })
-                .collect::<CallResult<Vec<&str>>>()?;
+            let texts: Vec<&str> = utf8(&strings, |k| format!("value[{k}] (vr {})", vr[k]))?;
             i.set_string(vr, &texts)
         })
     }

@@ -1,6 +1,7 @@
 //! The FMI 2.0 layer's FMU-state format: [`fmi_core::snapshot`] (registry of
 //! handles, byte format, checksum) behind this layer's magic bytes, with the
-//! calling-sequence states a saved state may be in.
+//! calling-sequence states a saved state may be in (the calls themselves are
+//! `fmi_layer_core`'s).
 
 use crate::state::ModelState;
 pub use fmi_core::snapshot::{fnv1a64, FORMAT_VERSION};

@@ -3,12 +3,12 @@
 //! A model implements [`fmi_core::FmiModel`]; `export_fmi2!(Model)` in a leaf
 //! `cdylib` crate makes it an FMI 2.0 binary.
 //!
+//! - [`standard`]: [`standard::Fmi2`], FMI 2.0 as `fmi_layer_core` sees it.
 //! - [`types`]: `repr(C)` mirrors of the FMI 2.0 headers.
 //! - [`state`]: the calling-sequence states and the table of legal calls.
 //! - [`logging`]: the host logger ("%s" format), categories, debug-logging policy.
-//! - [`instance`]: one instance; every FMI call as a safe method, one file per
-//!   concern (lifecycle, values, FMU state, derivatives, Co-Simulation, Model
-//!   Exchange); the status policy.
+//! - [`instance`]: one instance: `fmi_layer_core::Core` (the calls both
+//!   standards share) and the calls only FMI 2.0 has; the status policy.
 //! - [`fmu_state`]: the FMI 2.0 magic of the FMU-state byte format.
 //! - [`ffi`]: the generic `extern "C"` functions (pointer checks, catch_unwind).
 //! - [`exports`]: `export_fmi2!(Model)`, the `#[no_mangle]` symbols.
@@ -17,6 +17,7 @@ pub mod ffi;
 pub mod fmu_state;
 pub mod instance;
 pub mod logging;
+pub mod standard;
 pub mod state;
 pub mod types;
 pub use fmi_core::{check_experiment, FmiModel, ModelError, Phase, Severity, ValueReference};

@@ -12,7 +12,7 @@ impl<M: FmiModel> Instance<M> {
     ) -> CallResult {
         need_len("order", order.len(), vr.len())?;
         need_len("value", value.len(), vr.len())?;
-        self.atomically_if(vr.len() > 1, |m| {
+        self.change_model(vr.len() > 1, |m| {
             for (i, ((&r, &k), &v)) in vr.iter().zip(order).zip(value).enumerate() {
                 m.set_real_input_derivative(r, k, v).map_err(|e| {
                     Failure::model(e, false, format_args!("vr[{i}] = {r}, order {k}: "))
@@ -41,38 +41,7 @@ impl<M: FmiModel> Instance<M> {
 
     /// See the module documentation for the statuses; the new time is `t + h`.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
-        let time = self.model.time();
-        if !t.is_finite() {
-            return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t} is not finite"
-            )));
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Failure::error(format!(
-                "communicationStepSize = {h} must be finite and > 0"
-            )));
-        }
-        let tol = communication_tolerance(time, h);
-        if (t - time).abs() > tol {
-            return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t:e} does not match the FMU's time {time:e} \
-                 (difference {:e} > tolerance {tol:e})",
-                t - time
-            )));
-        }
-        let end = t + h;
-        if end <= t {
-            return Err(Failure::error(format!(
-                "communicationStepSize = {h:e} is too small to advance time {t:e}"
-            )));
-        }
-        if let Some(stop) = self.stop_time {
-            if end > stop + communication_tolerance(stop, h) {
-                return Err(Failure::error(format!(
-                    "the step to t + h = {end:e} goes past stopTime = {stop:e}"
-                )));
-            }
-        }
+        self.check_step(t, h)?;
         match self.model.do_step(t, h) {
             Ok(()) => Ok(fmi2Status::fmi2OK),
             Err(e) => {

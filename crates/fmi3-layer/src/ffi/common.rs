@@ -86,7 +86,7 @@ pub unsafe extern "C" fn instantiate_co_simulation<M: FmiModel>(
                 let name =
                     c_str(instance_name).map_or_else(|| c"(NULL)".to_owned(), CStr::to_owned);
                 crate::logging::Logger::new(log_message, instance_environment, name, true)
-                    .report_instantiation_failure(&format!(
+                    .report_always(&format!(
                         "fmi3InstantiateCoSimulation: {}",
                         f.message
                     ));
@@ -128,7 +128,7 @@ pub unsafe extern "C" fn instantiate_scheduled_execution<M: FmiModel>(
         let name =
             unsafe { c_str(instance_name) }.map_or_else(|| c"(NULL)".to_owned(), CStr::to_owned);
         crate::logging::Logger::new(log_message, instance_environment, name, true)
-            .report_instantiation_failure(
+            .report_always(
                 "fmi3InstantiateScheduledExecution: not supported: Scheduled Execution (this FMU \
                  implements Model Exchange and Co-Simulation)",
             );
@@ -142,7 +142,7 @@ pub unsafe extern "C" fn instantiate_scheduled_execution<M: FmiModel>(
 /// or unrecognised pointers are ignored.
 pub unsafe extern "C" fn free_instance<M: FmiModel>(c: fmi3Instance) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        if let Some(inst) = unsafe { instance::<M>(c) } {
+        if let Some(inst) = unsafe { instance::<Instance<M>>(c) } {
             if inst.state() == ModelState::IntermediateUpdateMode {
                 inst.logger().report(
                     fmi3Status::fmi3Error,

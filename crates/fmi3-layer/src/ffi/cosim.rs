@@ -20,7 +20,7 @@ pub unsafe extern "C" fn do_step<M: FmiModel>(
 ) -> fmi3Status {
     let (t, h) = (current_communication_point, communication_step_size);
     let outcome = catch_unwind(AssertUnwindSafe(|| {
-        let Some(p) = (unsafe { instance_ptr::<M>(c) }) else {
+        let Some(p) = (unsafe { instance_ptr::<Instance<M>>(c) }) else {
             return fmi3Status::fmi3Error;
         };
         let outputs = unsafe {

@@ -122,7 +122,7 @@ macro_rules! state_vector {
 state_vector!(
     get_continuous_state_derivatives,
     GetContinuousStateDerivatives,
-    get_continuous_state_derivatives,
+    get_derivatives,
     "derivatives"
 );
 state_vector!(

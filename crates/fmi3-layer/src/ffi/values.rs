@@ -163,14 +163,7 @@ pub unsafe extern "C" fn set_string<M: FmiModel>(
             |i| {
                 let vr = input(value_references, n_value_references, "valueReferences")?;
                 let strings = c_strings(values, n_values, "values")?;
-                let texts = strings
-                    .iter()
-                    .enumerate()
-                    .map(|(k, s)| {
-                        s.to_str()
-                            .map_err(|_| Failure::error(format!("values[{k}] is not UTF-8")))
-                    })
-                    .collect::<CallResult<Vec<&str>>>()?;
+                let texts: Vec<&str> = utf8(&strings, |k| format!("values[{k}]"))?;
                 i.set_string(vr, &texts)
             },
         )

@@ -1,5 +1,6 @@
 //! Co-Simulation: fmi3DoStep without intermediate updates (with them:
-//! `intermediate`), the checks both share, and fmi3GetOutputDerivatives.
+//! `intermediate`), what a failed step leaves, and fmi3GetOutputDerivatives
+//! (the checks of a step's arguments are `fmi_layer_core`'s).
 
 use super::*;
 
@@ -14,43 +15,6 @@ pub struct StepOutputs {
 }
 
 impl<M: FmiModel> Instance<M> {
-    /// fmi3DoStep's arguments against the FMU's time and stop time.
-    pub(super) fn check_step(&self, t: f64, h: f64) -> CallResult<()> {
-        let time = self.model.time();
-        if !t.is_finite() {
-            return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t} is not finite"
-            )));
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Failure::error(format!(
-                "communicationStepSize = {h} must be finite and > 0"
-            )));
-        }
-        let tol = communication_tolerance(time, h);
-        if (t - time).abs() > tol {
-            return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t:e} does not match the FMU's time {time:e} \
-                 (difference {:e} > tolerance {tol:e})",
-                t - time
-            )));
-        }
-        let end = t + h;
-        if end <= t {
-            return Err(Failure::error(format!(
-                "communicationStepSize = {h:e} is too small to advance time {t:e}"
-            )));
-        }
-        if let Some(stop) = self.stop_time {
-            if end > stop + communication_tolerance(stop, h) {
-                return Err(Failure::error(format!(
-                    "the step to t + h = {end:e} goes past stopTime = {stop:e}"
-                )));
-            }
-        }
-        Ok(())
-    }
-
     /// What the importer reads after a call that did not complete a step.
     pub(super) fn outputs_now(&self) -> StepOutputs {
         StepOutputs {
@@ -111,7 +75,7 @@ impl<M: FmiModel> Instance<M> {
     ) -> CallResult {
         need_len("orders", order.len(), vr.len())?;
         need_len("values", out.len(), vr.len())?;
-        let m = self.current_model();
+        let m = self.core.current_model();
         for (i, ((&r, &k), o)) in vr.iter().zip(order).zip(out.iter_mut()).enumerate() {
             self.intermediate_get(r)
                 .map_err(|f| Failure::error(format!("vr[{i}] = {r}: {}", f.message)))?;

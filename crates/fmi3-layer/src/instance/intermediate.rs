@@ -12,7 +12,7 @@
 //!   placeholder `M::new()` stays behind), so the model the step mutates is
 //!   not inside the instance the re-entrant calls reference.
 //! - At each internal step the model hands itself to the hook as `&mut M`;
-//!   the hook stores a raw pointer derived from it in the instance (`View`),
+//!   the hook stores a raw pointer derived from it in the instance (`fmi_layer_core::Stepped`),
 //!   switches to Intermediate Update Mode and calls the importer. Re-entrant
 //!   gets and sets go through that pointer (the state table admits nothing
 //!   else in that mode); the hook's `&mut M` is not used until the callback
@@ -24,6 +24,7 @@
 use super::*;
 use crate::logging::LogCategory;
 use fmi_core::StepControl;
+use fmi_layer_core::Stepped;
 
 impl<M: FmiModel> Instance<M> {
     /// fmi3DoStep; `outputs_ok` is `ffi`'s check of the output pointers.
@@ -64,7 +65,7 @@ impl<M: FmiModel> Instance<M> {
         let (callback, environment, can_return_early, set_requested, mut model) = {
             let inst = unsafe { &mut *this };
             let callback = inst.cs.intermediate_update.expect("checked in phase 1");
-            let model = std::mem::replace(&mut inst.model, M::new());
+            let model = std::mem::replace(&mut inst.core.model, M::new());
             (
                 callback,
                 inst.log.environment(),
@@ -88,7 +89,7 @@ impl<M: FmiModel> Instance<M> {
 
         // Phase 3: the model back in the instance, the outcome.
         let inst = unsafe { &mut *this };
-        inst.view = None;
+        inst.core.stepped = None;
         match stepped {
             Err(payload) => {
                 let status = inst.fatal(Call::DoStep, &*payload);
@@ -127,7 +128,7 @@ impl<M: FmiModel> Instance<M> {
         let model: *mut M = m;
         {
             let inst = unsafe { &mut *this };
-            inst.view = Some(View {
+            inst.core.stepped = Some(Stepped {
                 model,
                 get_allowed: true,
                 set_requested,
@@ -151,7 +152,7 @@ impl<M: FmiModel> Instance<M> {
             );
         }
         let inst = unsafe { &mut *this };
-        inst.view = None;
+        inst.core.stepped = None;
         if inst.state == ModelState::Fatal {
             return StepControl::ReturnAt(time);
         }

@@ -1,11 +1,13 @@
-//! fmi3Get/Set{VariableType}: every value checked by the model, multi-value
-//! sets atomic, `nValues == nValueReferences` (every variable is a scalar).
-//! The model's FMI 2.0-named accessors carry the FMI 3.0 types: Float64 =
-//! `get_real`, Int32 = `get_integer`, Boolean, String; the other types have no
-//! variables. The independent variable ([`FmiModel::INDEPENDENT_VR`]) reads as
-//! the model's time. In Intermediate Update Mode only the intermediate
-//! variables the importer named at instantiation are accessible, and only as
-//! the FMU's callback allowed (get / set requested).
+//! fmi3Get/Set{VariableType}: the shared value calls of `fmi_layer_core`
+//! (every value checked by the model, multi-value sets atomic,
+//! `nValues == nValueReferences`: every variable is a scalar) with FMI 3.0's
+//! rules on top. The model's FMI 2.0-named accessors carry the FMI 3.0 types:
+//! Float64 = `get_real`, Int32 = `get_integer`, Boolean, String; the other
+//! types have no variables. The independent variable
+//! ([`FmiModel::INDEPENDENT_VR`]) reads as the model's time. In Intermediate
+//! Update Mode only the intermediate variables the importer named at
+//! instantiation are accessible, and only as the FMU's callback allowed (get /
+//! set requested).
 
 use super::*;
 use fmi_core::IntermediateAccess;
@@ -17,16 +19,25 @@ fn no_variables(ty: &str, vr: ValueReference) -> ModelError {
     ))
 }
 
-impl<M: FmiModel> Instance<M> {
-    /// In Intermediate Update Mode: may `vr` be read?
-    pub(super) fn intermediate_get(&self, vr: ValueReference) -> CallResult<()> {
-        let Some(v) = &self.view else { return Ok(()) };
-        if !v.get_allowed {
+/// What may be accessed now: in Intermediate Update Mode (`mode`: get
+/// allowed, set requested) only the required intermediate variables.
+struct Access<'a> {
+    mode: Option<(bool, bool)>,
+    required: &'a [ValueReference],
+}
+
+impl Access<'_> {
+    /// May `vr` be read?
+    fn get<M: FmiModel>(&self, vr: ValueReference) -> CallResult<()> {
+        let Some((get_allowed, _)) = self.mode else {
+            return Ok(());
+        };
+        if !get_allowed {
             return Err(Failure::error(
                 "intermediateVariableGetAllowed = fmi3False at this intermediate update",
             ));
         }
-        if M::intermediate_access(vr).is_none() || self.cs.required.binary_search(&vr).is_err() {
+        if M::intermediate_access(vr).is_none() || self.required.binary_search(&vr).is_err() {
             return Err(Failure::error(format!(
                 "value reference {vr} is not one of the requiredIntermediateVariables of \
                  fmi3InstantiateCoSimulation (only those may be accessed in Intermediate Update Mode)"
@@ -35,21 +46,41 @@ impl<M: FmiModel> Instance<M> {
         Ok(())
     }
 
-    /// In Intermediate Update Mode: may `vr` be set?
-    fn intermediate_set(&self, vr: ValueReference) -> CallResult<()> {
-        let Some(v) = &self.view else { return Ok(()) };
-        if !v.set_requested {
+    /// May `vr` be set?
+    fn set<M: FmiModel>(&self, vr: ValueReference) -> CallResult<()> {
+        let Some((_, set_requested)) = self.mode else {
+            return Ok(());
+        };
+        if !set_requested {
             return Err(Failure::error(
                 "intermediateVariableSetRequested = fmi3False at this intermediate update",
             ));
         }
-        self.intermediate_get(vr)?;
+        self.get::<M>(vr)?;
         if M::intermediate_access(vr) != Some(IntermediateAccess::GetAndSet) {
             return Err(Failure::error(format!(
                 "value reference {vr} is an intermediate output: only inputs may be set in Intermediate Update Mode"
             )));
         }
         Ok(())
+    }
+}
+
+impl<M: FmiModel> Instance<M> {
+    fn access(&self) -> Access<'_> {
+        Access {
+            mode: self
+                .core
+                .stepped
+                .as_ref()
+                .map(|v| (v.get_allowed, v.set_requested)),
+            required: &self.cs.required,
+        }
+    }
+
+    /// In Intermediate Update Mode: may `vr` be read?
+    pub(super) fn intermediate_get(&self, vr: ValueReference) -> CallResult<()> {
+        self.access().get::<M>(vr)
     }
 
     fn get_each<T>(
@@ -58,19 +89,12 @@ impl<M: FmiModel> Instance<M> {
         out: &mut [T],
         get: impl Fn(&M, ValueReference) -> Result<T, ModelError>,
     ) -> CallResult {
-        need_len("values", out.len(), vr.len())?;
-        let m = self.current_model();
-        for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
-            self.intermediate_get(r)
-                .map_err(|f| Failure::error(format!("vr[{i}] = {r}: {}", f.message)))?;
-            *o =
-                get(m, r).map_err(|e| Failure::model(e, false, format_args!("vr[{i}] = {r}: ")))?;
-        }
-        Ok(fmi3Status::fmi3OK)
+        let access = self.access();
+        self.core.get_each(vr, out, |r| access.get::<M>(r), get)
     }
 
-    /// Set each value in turn; several at once atomically: on a copy of the model,
-    /// unless `precheck` (see [`FmiModel::precheck_reals`]) vouches for them.
+    /// The checks of FMI 3.0 on a set (Intermediate Update Mode, the
+    /// independent variable), then the shared set.
     fn set_each<T: Copy>(
         &mut self,
         vr: &[ValueReference],
@@ -79,8 +103,10 @@ impl<M: FmiModel> Instance<M> {
         precheck: impl Fn(&M, &[ValueReference], &[T], Phase) -> Option<Result<(), (usize, ModelError)>>,
     ) -> CallResult {
         need_len("values", values.len(), vr.len())?;
+        let access = self.access();
         for (i, &r) in vr.iter().enumerate() {
-            self.intermediate_set(r)
+            access
+                .set::<M>(r)
                 .map_err(|f| Failure::error(format!("vr[{i}] = {r}: {}", f.message)))?;
             if Some(r) == M::INDEPENDENT_VR {
                 return Err(Failure::error(format!(
@@ -89,21 +115,7 @@ impl<M: FmiModel> Instance<M> {
                 )));
             }
         }
-        let ph = phase(self.state);
-        let several =
-            fmi_core::needs_copy(vr.len(), || precheck(self.current_model(), vr, values, ph))
-                .map_err(|(i, e)| {
-                    let r = vr[i];
-                    Failure::model(e, false, format_args!("vr[{i}] = {r}: "))
-                })?;
-        self.change_model(several, |m| {
-            for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                set(m, r, v, ph)
-                    .map_err(|e| Failure::model(e, false, format_args!("vr[{i}] = {r}: ")))?;
-            }
-            Ok(())
-        })?;
-        Ok(fmi3Status::fmi3OK)
+        self.core.set_each(vr, values, set, precheck)
     }
 
     /// Float64: the model's Reals, and the independent variable.
@@ -143,29 +155,18 @@ impl<M: FmiModel> Instance<M> {
         )
     }
 
-    /// Writes pointers to NUL-terminated copies owned by the instance, valid
-    /// until the next fmi3GetString (or fmi3Reset / fmi3FreeInstance).
+    /// Pointers to copies owned by the instance, valid until the next
+    /// fmi3GetString (or fmi3Reset / fmi3FreeInstance).
     pub fn get_string(&mut self, vr: &[ValueReference], out: &mut [fmi3String]) -> CallResult {
-        need_len("values", out.len(), vr.len())?;
-        let mut strings = Vec::with_capacity(vr.len());
-        for (i, &r) in vr.iter().enumerate() {
-            self.intermediate_get(r)?;
-            let s = self
-                .current_model()
-                .get_string(r)
-                .map_err(|e| Failure::model(e, false, format_args!("vr[{i}] = {r}: ")))?;
-            let c = CString::new(s).map_err(|_| {
-                Failure::error(format!(
-                    "vr[{i}] = {r}: the string value contains a NUL byte"
-                ))
-            })?;
-            strings.push(c);
-        }
-        for (o, s) in out.iter_mut().zip(&strings) {
-            *o = s.as_ptr();
-        }
-        self.strings = strings;
-        Ok(fmi3Status::fmi3OK)
+        let access = Access {
+            mode: self
+                .core
+                .stepped
+                .as_ref()
+                .map(|v| (v.get_allowed, v.set_requested)),
+            required: &self.cs.required,
+        };
+        self.core.get_string(vr, out, |r| access.get::<M>(r))
     }
 
     pub fn set_string(&mut self, vr: &[ValueReference], values: &[&str]) -> CallResult {

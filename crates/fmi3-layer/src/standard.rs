@@ -1,0 +1,113 @@
+//! FMI 3.0 as the shared instance (`fmi_layer_core`) sees it: [`Fmi3`], the
+//! standard's status, states and table, its words, its logging policy.
+
+use crate::fmu_state::{check_saved_state, MAGIC};
+use crate::logging;
+use crate::state::{allowed, Call, Interface, ModelState};
+use crate::types::{fmi3LogMessageCallback, fmi3Status};
+use fmi_core::Phase;
+use fmi_layer_core::{FmuKind, Standard, Status};
+use std::ffi::{c_void, CStr};
+
+impl Status for fmi3Status {
+    const OK: Self = fmi3Status::fmi3OK;
+    const WARNING: Self = fmi3Status::fmi3Warning;
+    const DISCARD: Self = fmi3Status::fmi3Discard;
+    const ERROR: Self = fmi3Status::fmi3Error;
+    const FATAL: Self = fmi3Status::fmi3Fatal;
+}
+
+/// FMI 3.0 (Model Exchange and Co-Simulation).
+#[derive(Debug)]
+pub struct Fmi3;
+
+impl Standard for Fmi3 {
+    type Status = fmi3Status;
+    type State = ModelState;
+    type Call = Call;
+    type LogCallback = fmi3LogMessageCallback;
+
+    const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"FMI3inst");
+    const STATE_MAGIC: [u8; 8] = MAGIC;
+    const PREFIX: &'static str = "fmi3";
+    const FMU_STATE: &'static str = "FMUState";
+    const VALUES: &'static str = "values";
+    const LEN_NOTE: &'static str = " (every variable of this FMU is a scalar)";
+    const NX: &'static str = "nContinuousStates";
+    const NI: &'static str = "nEventIndicators";
+    const NO_EVENT_INDICATORS: &'static str = "no event indicators";
+    const TOKEN: &'static str = "instantiationToken";
+    const TOKEN_OF: &'static str = "this FMU's";
+    const KIND_WORD: &'static str = "interface";
+    const ME_ON_CS: &'static str = "a Model Exchange function called on a Co-Simulation instance";
+    const DISCARD_ON_SET: bool = false;
+
+    const INSTANTIATED: ModelState = ModelState::Instantiated;
+    const INITIALIZATION_MODE: ModelState = ModelState::InitializationMode;
+    const EVENT_MODE: ModelState = ModelState::EventMode;
+    const CONTINUOUS_TIME_MODE: ModelState = ModelState::ContinuousTimeMode;
+    const STEP_MODE: ModelState = ModelState::StepMode;
+    const TERMINATED: ModelState = ModelState::Terminated;
+    const FATAL: ModelState = ModelState::Fatal;
+
+    fn call_name(call: Call) -> &'static str {
+        call.name()
+    }
+
+    fn interface(call: Call) -> fmi_layer_core::Interface {
+        match call.interface() {
+            Interface::Common => fmi_layer_core::Interface::Common,
+            Interface::ModelExchange => fmi_layer_core::Interface::ModelExchange,
+            Interface::CoSimulation => fmi_layer_core::Interface::CoSimulation,
+            Interface::ScheduledExecution => fmi_layer_core::Interface::Unsupported(
+                "not supported: Scheduled Execution (this FMU implements Model Exchange and Co-Simulation)",
+            ),
+        }
+    }
+
+    fn allowed(call: Call, state: ModelState) -> bool {
+        allowed(call, state)
+    }
+
+    fn phase(state: ModelState) -> Phase {
+        match state {
+            ModelState::Instantiated | ModelState::ConfigurationMode => Phase::Instantiated,
+            ModelState::InitializationMode => Phase::Initialization,
+            ModelState::ContinuousTimeMode => Phase::ContinuousTime,
+            _ => Phase::Running,
+        }
+    }
+
+    fn check_saved_state(state: &ModelState) -> Result<(), String> {
+        check_saved_state(state)
+    }
+
+    fn foreign_state(kind: FmuKind, state: ModelState) -> bool {
+        match kind {
+            FmuKind::CoSimulation => matches!(
+                state,
+                ModelState::EventMode | ModelState::ContinuousTimeMode
+            ),
+            FmuKind::ModelExchange => state == ModelState::StepMode,
+        }
+    }
+
+    fn always_logged(status: fmi3Status) -> bool {
+        logging::always_logged(status)
+    }
+
+    fn debug_logging(enabled: u8, on: bool, named: Option<u8>) -> u8 {
+        logging::debug_logging(enabled, on, named)
+    }
+
+    unsafe fn emit(
+        callback: fmi3LogMessageCallback,
+        environment: *mut c_void,
+        _instance_name: &CStr,
+        status: fmi3Status,
+        category: &CStr,
+        message: &str,
+    ) {
+        unsafe { logging::emit(callback, environment, status, category, message) }
+    }
+}
