@@ -6,3 +6,4 @@
 mod calls;
 mod decay;
 mod fmu_state;
+mod warnings;

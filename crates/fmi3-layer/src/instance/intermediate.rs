@@ -104,7 +104,8 @@ impl<M: FmiModel> Instance<M> {
                 inst.model = model;
                 inst.transition(ModelState::StepMode);
                 match inst.finish_step(result, before, t, h) {
-                    Ok(end) => (fmi3Status::fmi3OK, end),
+                    // A warning left by a set inside the callback waited for this.
+                    Ok(end) => (inst.warn_if_asked(Call::DoStep, fmi3Status::fmi3OK), end),
                     Err(f) => (inst.report(Call::DoStep, &f), inst.outputs_now()),
                 }
             }

@@ -8,3 +8,4 @@ mod decay;
 mod fmu_state;
 mod intermediate;
 mod model_exchange;
+mod warnings;
