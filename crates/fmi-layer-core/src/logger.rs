@@ -120,7 +120,9 @@ impl<S: Standard> Logger<S> {
         let Some(callback) = self.callback else {
             return;
         };
-        // SAFETY: the host gave us this callback for this environment.
+        let text = CString::new(S::text(message)).unwrap_or_default();
+        // SAFETY: the host gave us this callback for this environment; the
+        // strings are NUL-terminated and outlive the call.
         unsafe {
             S::emit(
                 callback,
@@ -128,7 +130,7 @@ impl<S: Standard> Logger<S> {
                 &self.instance_name,
                 status,
                 category.c_name(),
-                message,
+                &text,
             );
         }
     }

@@ -99,8 +99,18 @@ pub trait Standard: Sized + 'static {
     }
     /// Where a `set_*` in `state` happens, for the model.
     fn phase(state: Self::State) -> Phase;
-    /// A saved state no FMU state can be in is corrupt.
-    fn check_saved_state(state: &Self::State) -> Result<(), String>;
+    /// The states an FMU state is never saved in.
+    const NEVER_SAVED: &'static [Self::State];
+    /// A saved state no FMU state can be in ([`Standard::NEVER_SAVED`]) is corrupt.
+    fn check_saved_state(state: &Self::State) -> Result<(), String> {
+        if Self::NEVER_SAVED.contains(state) {
+            Err(format!(
+                "serialized state has impossible calling-sequence state {state}"
+            ))
+        } else {
+            Ok(())
+        }
+    }
     /// A saved state impossible for an instance of `kind`.
     fn foreign_state(kind: FmuKind, state: Self::State) -> bool;
 
@@ -109,7 +119,10 @@ pub trait Standard: Sized + 'static {
     /// The categories switched on after fmiXSetDebugLogging(`on`, names):
     /// `named` is the set of the names, `None` when no name was given.
     fn debug_logging(enabled: u8, on: bool, named: Option<u8>) -> u8;
-    /// Pass one message to the host.
+    /// A message as the host receives it (NUL-free and bounded, see
+    /// `fmi_core::text::sanitize`, plus the standard's escapes).
+    fn text(message: &str) -> String;
+    /// Pass one message (made by [`Standard::text`]) to the host.
     ///
     /// # Safety
     /// `callback` and `environment` are the host's, given for this instance.
@@ -119,6 +132,6 @@ pub trait Standard: Sized + 'static {
         instance_name: &CStr,
         status: Self::Status,
         category: &CStr,
-        message: &str,
+        text: &CStr,
     );
 }

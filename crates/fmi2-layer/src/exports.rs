@@ -37,6 +37,9 @@ macro_rules! __fmi2_functions {
             use ::std::ffi::c_char;
 
             type M = $model;
+            type I = $crate::instance::Instance<M>;
+            use $crate::__core::ffi as shared;
+            use $crate::__core::Core;
 
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
                 ffi::get_types_platform()
@@ -47,7 +50,7 @@ macro_rules! __fmi2_functions {
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetDebugLogging(
                 c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String,
             ) -> fmi2Status {
-                unsafe { ffi::set_debug_logging::<M>(c, loggingOn, nCategories, categories) }
+                unsafe { shared::set_debug_logging::<I>(c, Call::SetDebugLogging, (loggingOn, loggingOn != fmi2False), nCategories, categories) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2Instantiate(
                 instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String,
@@ -68,16 +71,16 @@ macro_rules! __fmi2_functions {
                 unsafe { ffi::setup_experiment::<M>(c, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::enter_initialization_mode::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::EnterInitializationMode, |i| i.enter_initialization_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::exit_initialization_mode::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::ExitInitializationMode, |i| i.exit_initialization_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::terminate::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::Terminate, |i| i.terminate()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::reset::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::Reset, |i| i.reset()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetReal(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real,
@@ -120,28 +123,28 @@ macro_rules! __fmi2_functions {
                 unsafe { ffi::set_string::<M>(c, vr, nvr, value) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { ffi::get_fmu_state::<M>(c, FMUstate) }
+                unsafe { shared::get_fmu_state::<I>(c, Call::GetFMUstate, FMUstate) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-                unsafe { ffi::set_fmu_state::<M>(c, FMUstate) }
+                unsafe { shared::set_fmu_state::<I>(c, Call::SetFMUstate, FMUstate) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { ffi::free_fmu_state::<M>(c, FMUstate) }
+                unsafe { shared::free_fmu_state::<I>(c, Call::FreeFMUstate, FMUstate) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
                 c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize,
             ) -> fmi2Status {
-                unsafe { ffi::serialized_fmu_state_size::<M>(c, FMUstate, size) }
+                unsafe { shared::serialized_fmu_state_size::<I>(c, Call::SerializedFMUstateSize, FMUstate, size) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize,
             ) -> fmi2Status {
-                unsafe { ffi::serialize_fmu_state::<M>(c, FMUstate, serializedState, size) }
+                unsafe { shared::serialize_fmu_state::<I>(c, Call::SerializeFMUstate, FMUstate, serializedState.cast(), size) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { ffi::deserialize_fmu_state::<M>(c, serializedState, size, FMUstate) }
+                unsafe { shared::deserialize_fmu_state::<I>(c, Call::DeSerializeFMUstate, serializedState.cast(), size, FMUstate) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: fmi2Component, vUnknown_ref: *const fmi2ValueReference, nUnknown: usize,
@@ -154,7 +157,7 @@ macro_rules! __fmi2_functions {
 
             // Model Exchange
             $(#[$attr])* pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::enter_event_mode::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::EnterEventMode, |i| i.enter_event_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2NewDiscreteStates(
                 c: fmi2Component, eventInfo: *mut fmi2EventInfo,
@@ -162,7 +165,7 @@ macro_rules! __fmi2_functions {
                 unsafe { ffi::new_discrete_states::<M>(c, eventInfo) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::enter_continuous_time_mode::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::EnterContinuousTimeMode, |i| i.enter_continuous_time_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
                 c: fmi2Component, noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
@@ -173,32 +176,32 @@ macro_rules! __fmi2_functions {
                 }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-                unsafe { ffi::set_time::<M>(c, time) }
+                unsafe { shared::set_time::<I>(c, Call::SetTime, time) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetContinuousStates(
                 c: fmi2Component, x: *const fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::set_continuous_states::<M>(c, x, nx) }
+                unsafe { shared::set_continuous_states::<I>(c, Call::SetContinuousStates, x, nx, "x") }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetDerivatives(
                 c: fmi2Component, derivatives: *mut fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::get_derivatives::<M>(c, derivatives, nx) }
+                unsafe { shared::state_vector::<I>(c, Call::GetDerivatives, derivatives, nx, ("nx", "derivatives"), Core::get_derivatives) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetEventIndicators(
                 c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize,
             ) -> fmi2Status {
-                unsafe { ffi::get_event_indicators::<M>(c, eventIndicators, ni) }
+                unsafe { shared::state_vector::<I>(c, Call::GetEventIndicators, eventIndicators, ni, ("ni", "eventIndicators"), Core::get_event_indicators) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetContinuousStates(
                 c: fmi2Component, x: *mut fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::get_continuous_states::<M>(c, x, nx) }
+                unsafe { shared::state_vector::<I>(c, Call::GetContinuousStates, x, nx, ("nx", "x"), Core::get_continuous_states) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
                 c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::get_nominals_of_continuous_states::<M>(c, x_nominal, nx) }
+                unsafe { shared::state_vector::<I>(c, Call::GetNominalsOfContinuousStates, x_nominal, nx, ("nx", "x_nominal"), Core::get_nominals_of_continuous_states) }
             }
 
             // Co-Simulation
@@ -223,7 +226,7 @@ macro_rules! __fmi2_functions {
                 }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::cancel_step::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::CancelStep, |i| i.cancel_step()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status,

@@ -3,21 +3,16 @@
 //! calling-sequence states a saved state may be in (the calls themselves are
 //! `fmi_layer_core`'s).
 
+use crate::standard::Fmi2;
 use crate::state::ModelState;
+use fmi_layer_core::Standard;
 pub use fmi_core::snapshot::{fnv1a64, FORMAT_VERSION};
 
 /// The magic bytes of a serialized FMI 2.0 FMU state of this layer.
 pub const MAGIC: [u8; 8] = *b"PVFMUST1";
 
-/// States an FMU state is never saved in: a snapshot claiming one is corrupt.
+/// A snapshot claiming a state an FMU state is never saved in is corrupt
+/// (`Standard::NEVER_SAVED` of [`Fmi2`]).
 pub fn check_saved_state(s: &ModelState) -> Result<(), String> {
-    match s {
-        ModelState::StartAndEnd
-        | ModelState::StepInProgress
-        | ModelState::StepCanceled
-        | ModelState::Fatal => Err(format!(
-            "serialized state has impossible calling-sequence state {s}"
-        )),
-        _ => Ok(()),
-    }
+    Fmi2::check_saved_state(s)
 }

@@ -12,6 +12,9 @@
 //! - [`fmu_state`]: the FMI 2.0 magic of the FMU-state byte format.
 //! - [`ffi`]: the generic `extern "C"` functions (pointer checks, catch_unwind).
 //! - [`exports`]: `export_fmi2!(Model)`, the `#[no_mangle]` symbols.
+#[doc(hidden)]
+pub use fmi_layer_core as __core;
+
 pub mod exports;
 pub mod ffi;
 pub mod fmu_state;

@@ -19,8 +19,8 @@
 //! The logger itself is `fmi_layer_core::Logger`; this module is the policy.
 
 use crate::standard::Fmi2;
-use crate::types::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Status};
-use std::ffi::{c_void, CStr, CString};
+use crate::types::{fmi2CallbackFunctions, fmi2Status};
+use std::ffi::CString;
 
 pub use fmi_core::log::{LogCategory, LOG_CATEGORIES};
 pub use fmi_core::text::{sanitize, MAX_MESSAGE_BYTES};
@@ -59,33 +59,6 @@ pub fn debug_logging(_enabled: u8, on: bool, named: Option<u8>) -> u8 {
         (false, _) => 0,
         (true, None) => ALL_BITS,
         (true, Some(bits)) => bits,
-    }
-}
-
-/// One message to the host's logger, with the format "%s".
-///
-/// # Safety
-/// `callback` and `environment` are the host's, given for this instance.
-pub unsafe fn emit(
-    callback: fmi2CallbackLogger,
-    environment: *mut c_void,
-    instance_name: &CStr,
-    status: fmi2Status,
-    category: &CStr,
-    message: &str,
-) {
-    let text = CString::new(sanitize(message)).unwrap_or_default();
-    // SAFETY: every string is NUL-terminated and outlives the call; the
-    // format "%s" consumes exactly the one variadic argument we pass.
-    unsafe {
-        callback(
-            environment,
-            instance_name.as_ptr(),
-            status,
-            category.as_ptr(),
-            c"%s".as_ptr(),
-            text.as_ptr(),
-        );
     }
 }
 

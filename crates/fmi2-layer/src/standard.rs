@@ -1,7 +1,7 @@
 //! FMI 2.0 as the shared instance (`fmi_layer_core`) sees it: [`Fmi2`], the
 //! standard's status, states and table, its words, its logging policy.
 
-use crate::fmu_state::{check_saved_state, MAGIC};
+use crate::fmu_state::MAGIC;
 use crate::logging;
 use crate::state::{allowed, Call, Interface, ModelState};
 use crate::types::{fmi2CallbackLogger, fmi2Status};
@@ -29,6 +29,13 @@ impl Standard for Fmi2 {
 
     const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"FMI2inst");
     const STATE_MAGIC: [u8; 8] = MAGIC;
+    /// States an FMU state is never saved in: a snapshot claiming one is corrupt.
+    const NEVER_SAVED: &'static [ModelState] = &[
+        ModelState::StartAndEnd,
+        ModelState::StepInProgress,
+        ModelState::StepCanceled,
+        ModelState::Fatal,
+    ];
     const PREFIX: &'static str = "fmi2";
     const FMU_STATE: &'static str = "FMUstate";
     const VALUES: &'static str = "value";
@@ -85,9 +92,6 @@ impl Standard for Fmi2 {
         }
     }
 
-    fn check_saved_state(state: &ModelState) -> Result<(), String> {
-        check_saved_state(state)
-    }
 
     fn foreign_state(kind: FmuKind, state: ModelState) -> bool {
         match kind {
@@ -109,14 +113,21 @@ impl Standard for Fmi2 {
         logging::debug_logging(enabled, on, named)
     }
 
+    fn text(message: &str) -> String {
+        logging::sanitize(message)
+    }
+
+    /// With the format "%s" and the text as its one variadic argument, so
+    /// that a `%` in a message is never interpreted.
     unsafe fn emit(
         callback: fmi2CallbackLogger,
         environment: *mut c_void,
         instance_name: &CStr,
         status: fmi2Status,
         category: &CStr,
-        message: &str,
+        text: &CStr,
     ) {
-        unsafe { logging::emit(callback, environment, instance_name, status, category, message) }
+        let (name, format) = (instance_name.as_ptr(), c"%s".as_ptr());
+        unsafe { callback(environment, name, status, category.as_ptr(), format, text.as_ptr()) }
     }
 }

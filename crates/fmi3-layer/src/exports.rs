@@ -36,12 +36,16 @@ macro_rules! __fmi3_functions {
             use ::std::ffi::c_char;
 
             type M = $model;
+            type I = $crate::instance::Instance<M>;
+            use $crate::__core::ffi as shared;
+            use $crate::__core::Core;
+            use $crate::state::Call;
 
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetVersion() -> *const c_char {
                 ffi::get_version()
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetDebugLogging(instance: fmi3Instance, loggingOn: fmi3Boolean, nCategories: usize, categories: *const fmi3String) -> fmi3Status {
-                unsafe { ffi::set_debug_logging::<M>(instance, loggingOn, nCategories, categories) }
+                unsafe { shared::set_debug_logging::<I>(instance, Call::SetDebugLogging, (loggingOn.0, loggingOn.is_true()), nCategories, categories) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3InstantiateModelExchange(instanceName: fmi3String, instantiationToken: fmi3String, resourcePath: fmi3String, visible: fmi3Boolean, loggingOn: fmi3Boolean, instanceEnvironment: fmi3InstanceEnvironment, logMessage: Option<fmi3LogMessageCallback>) -> fmi3Instance {
                 unsafe { ffi::instantiate_model_exchange::<M>(instanceName, instantiationToken, resourcePath, visible, loggingOn, instanceEnvironment, logMessage) }
@@ -59,16 +63,16 @@ macro_rules! __fmi3_functions {
                 unsafe { ffi::enter_initialization_mode::<M>(instance, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi::exit_initialization_mode::<M>(instance) }
+                unsafe { shared::simple::<I>(instance, Call::ExitInitializationMode, |i| i.exit_initialization_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi::enter_event_mode::<M>(instance) }
+                unsafe { shared::simple::<I>(instance, Call::EnterEventMode, |i| i.enter_event_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi::terminate::<M>(instance) }
+                unsafe { shared::simple::<I>(instance, Call::Terminate, |i| i.terminate()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi::reset::<M>(instance) }
+                unsafe { shared::simple::<I>(instance, Call::Reset, |i| i.reset()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetFloat32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Float32, nValues: usize) -> fmi3Status {
                 unsafe { ffi::get_float32::<M>(instance, valueReferences, nValueReferences, values, nValues) }
@@ -161,22 +165,22 @@ macro_rules! __fmi3_functions {
                 unsafe { ffi::get_variable_dependencies::<M>(instance, dependent, elementIndicesOfDependent, independents, elementIndicesOfIndependents, dependencyKinds, nDependencies) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { ffi::get_fmu_state::<M>(instance, FMUState) }
+                unsafe { shared::get_fmu_state::<I>(instance, Call::GetFMUState, FMUState) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
-                unsafe { ffi::set_fmu_state::<M>(instance, FMUState) }
+                unsafe { shared::set_fmu_state::<I>(instance, Call::SetFMUState, FMUState) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { ffi::free_fmu_state::<M>(instance, FMUState) }
+                unsafe { shared::free_fmu_state::<I>(instance, Call::FreeFMUState, FMUState) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SerializedFMUStateSize(instance: fmi3Instance, FMUState: fmi3FMUState, size: *mut usize) -> fmi3Status {
-                unsafe { ffi::serialized_fmu_state_size::<M>(instance, FMUState, size) }
+                unsafe { shared::serialized_fmu_state_size::<I>(instance, Call::SerializedFMUStateSize, FMUState, size) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SerializeFMUState(instance: fmi3Instance, FMUState: fmi3FMUState, serializedState: *mut fmi3Byte, size: usize) -> fmi3Status {
-                unsafe { ffi::serialize_fmu_state::<M>(instance, FMUState, serializedState, size) }
+                unsafe { shared::serialize_fmu_state::<I>(instance, Call::SerializeFMUState, FMUState, serializedState, size) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3DeserializeFMUState(instance: fmi3Instance, serializedState: *const fmi3Byte, size: usize, FMUState: *mut fmi3FMUState) -> fmi3Status {
-                unsafe { ffi::deserialize_fmu_state::<M>(instance, serializedState, size, FMUState) }
+                unsafe { shared::deserialize_fmu_state::<I>(instance, Call::DeserializeFMUState, serializedState, size, FMUState) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetDirectionalDerivative(instance: fmi3Instance, unknowns: *const fmi3ValueReference, nUnknowns: usize, knowns: *const fmi3ValueReference, nKnowns: usize, seed: *const fmi3Float64, nSeed: usize, sensitivity: *mut fmi3Float64, nSensitivity: usize) -> fmi3Status {
                 unsafe { ffi::get_directional_derivative::<M>(instance, unknowns, nUnknowns, knowns, nKnowns, seed, nSeed, sensitivity, nSensitivity) }
@@ -185,10 +189,10 @@ macro_rules! __fmi3_functions {
                 unsafe { ffi::get_adjoint_derivative::<M>(instance, unknowns, nUnknowns, knowns, nKnowns, seed, nSeed, sensitivity, nSensitivity) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi::enter_configuration_mode::<M>(instance) }
+                unsafe { shared::simple::<I>(instance, Call::EnterConfigurationMode, |i| i.enter_configuration_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi::exit_configuration_mode::<M>(instance) }
+                unsafe { shared::simple::<I>(instance, Call::ExitConfigurationMode, |i| i.exit_configuration_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetIntervalDecimal(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, intervals: *mut fmi3Float64, qualifiers: *mut fmi3IntervalQualifier) -> fmi3Status {
                 unsafe { ffi::get_interval_decimal::<M>(instance, valueReferences, nValueReferences, intervals, qualifiers) }
@@ -215,34 +219,34 @@ macro_rules! __fmi3_functions {
                 unsafe { ffi::set_shift_fraction::<M>(instance, valueReferences, nValueReferences, counters, resolutions) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi::evaluate_discrete_states::<M>(instance) }
+                unsafe { shared::simple::<I>(instance, Call::EvaluateDiscreteStates, |i| i.evaluate_discrete_states()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3UpdateDiscreteStates(instance: fmi3Instance, discreteStatesNeedUpdate: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean, nominalsOfContinuousStatesChanged: *mut fmi3Boolean, valuesOfContinuousStatesChanged: *mut fmi3Boolean, nextEventTimeDefined: *mut fmi3Boolean, nextEventTime: *mut fmi3Float64) -> fmi3Status {
                 unsafe { ffi::update_discrete_states::<M>(instance, discreteStatesNeedUpdate, terminateSimulation, nominalsOfContinuousStatesChanged, valuesOfContinuousStatesChanged, nextEventTimeDefined, nextEventTime) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi::enter_continuous_time_mode::<M>(instance) }
+                unsafe { shared::simple::<I>(instance, Call::EnterContinuousTimeMode, |i| i.enter_continuous_time_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3CompletedIntegratorStep(instance: fmi3Instance, noSetFMUStatePriorToCurrentPoint: fmi3Boolean, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) -> fmi3Status {
                 unsafe { ffi::completed_integrator_step::<M>(instance, noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-                unsafe { ffi::set_time::<M>(instance, time) }
+                unsafe { shared::set_time::<I>(instance, Call::SetTime, time) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetContinuousStates(instance: fmi3Instance, continuousStates: *const fmi3Float64, nContinuousStates: usize) -> fmi3Status {
-                unsafe { ffi::set_continuous_states::<M>(instance, continuousStates, nContinuousStates) }
+                unsafe { shared::set_continuous_states::<I>(instance, Call::SetContinuousStates, continuousStates, nContinuousStates, "continuousStates") }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(instance: fmi3Instance, derivatives: *mut fmi3Float64, nContinuousStates: usize) -> fmi3Status {
-                unsafe { ffi::get_continuous_state_derivatives::<M>(instance, derivatives, nContinuousStates) }
+                unsafe { shared::state_vector::<I>(instance, Call::GetContinuousStateDerivatives, derivatives, nContinuousStates, ("n", "derivatives"), Core::get_derivatives) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetEventIndicators(instance: fmi3Instance, eventIndicators: *mut fmi3Float64, nEventIndicators: usize) -> fmi3Status {
-                unsafe { ffi::get_event_indicators::<M>(instance, eventIndicators, nEventIndicators) }
+                unsafe { shared::state_vector::<I>(instance, Call::GetEventIndicators, eventIndicators, nEventIndicators, ("n", "eventIndicators"), Core::get_event_indicators) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetContinuousStates(instance: fmi3Instance, continuousStates: *mut fmi3Float64, nContinuousStates: usize) -> fmi3Status {
-                unsafe { ffi::get_continuous_states::<M>(instance, continuousStates, nContinuousStates) }
+                unsafe { shared::state_vector::<I>(instance, Call::GetContinuousStates, continuousStates, nContinuousStates, ("n", "continuousStates"), Core::get_continuous_states) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(instance: fmi3Instance, nominals: *mut fmi3Float64, nContinuousStates: usize) -> fmi3Status {
-                unsafe { ffi::get_nominals_of_continuous_states::<M>(instance, nominals, nContinuousStates) }
+                unsafe { shared::state_vector::<I>(instance, Call::GetNominalsOfContinuousStates, nominals, nContinuousStates, ("n", "nominals"), Core::get_nominals_of_continuous_states) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, nEventIndicators: *mut usize) -> fmi3Status {
                 unsafe { ffi::get_number_of_event_indicators::<M>(instance, nEventIndicators) }
@@ -251,7 +255,7 @@ macro_rules! __fmi3_functions {
                 unsafe { ffi::get_number_of_continuous_states::<M>(instance, nContinuousStates) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi::enter_step_mode::<M>(instance) }
+                unsafe { shared::simple::<I>(instance, Call::EnterStepMode, |i| i.enter_step_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetOutputDerivatives(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, orders: *const fmi3Int32, values: *mut fmi3Float64, nValues: usize) -> fmi3Status {
                 unsafe { ffi::get_output_derivatives::<M>(instance, valueReferences, nValueReferences, orders, values, nValues) }

@@ -3,25 +3,18 @@
 //! serialized FMI 2.0 state never restores into an FMI 3.0 instance, nor the
 //! reverse), with the calling-sequence states a saved state may be in.
 
+use crate::standard::Fmi3;
 use crate::state::ModelState;
+use fmi_layer_core::Standard;
 pub use fmi_core::snapshot::{fnv1a64, FORMAT_VERSION};
 
 /// The magic bytes of a serialized FMI 3.0 FMU state of this layer.
 pub const MAGIC: [u8; 8] = *b"PV3FMUS1";
 
-/// States an FMU state is never saved in (outside the standard's super state
-/// "FMU State Settable", or never left alive): a snapshot claiming one is corrupt.
+/// A snapshot claiming a state an FMU state is never saved in is corrupt
+/// (`Standard::NEVER_SAVED` of [`Fmi3`]).
 pub fn check_saved_state(s: &ModelState) -> Result<(), String> {
-    match s {
-        ModelState::StartAndEnd
-        | ModelState::ConfigurationMode
-        | ModelState::ReconfigurationMode
-        | ModelState::IntermediateUpdateMode
-        | ModelState::Fatal => Err(format!(
-            "serialized state has impossible calling-sequence state {s}"
-        )),
-        _ => Ok(()),
-    }
+    Fmi3::check_saved_state(s)
 }
 
 #[cfg(test)]

@@ -19,8 +19,7 @@
 //! The logger itself is `fmi_layer_core::Logger`; this module is the policy.
 
 use crate::standard::Fmi3;
-use crate::types::{fmi3LogMessageCallback, fmi3Status};
-use std::ffi::{c_void, CStr, CString};
+use crate::types::fmi3Status;
 
 pub use fmi_core::log::{LogCategory, LOG_CATEGORIES};
 pub use fmi_core::text::{sanitize, MAX_MESSAGE_BYTES};
@@ -51,22 +50,6 @@ pub fn debug_logging(enabled: u8, on: bool, named: Option<u8>) -> u8 {
     } else {
         enabled & !bits
     }
-}
-
-/// One message to the host's callback, escaped.
-///
-/// # Safety
-/// `callback` and `environment` are the host's, given for this instance.
-pub unsafe fn emit(
-    callback: fmi3LogMessageCallback,
-    environment: *mut c_void,
-    status: fmi3Status,
-    category: &CStr,
-    message: &str,
-) {
-    let text = CString::new(escape(message)).unwrap_or_default();
-    // SAFETY: both strings are NUL-terminated and outlive the call.
-    unsafe { callback(environment, status, category.as_ptr(), text.as_ptr()) };
 }
 
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! FMI 3.0 as the shared instance (`fmi_layer_core`) sees it: [`Fmi3`], the
 //! standard's status, states and table, its words, its logging policy.
 
-use crate::fmu_state::{check_saved_state, MAGIC};
+use crate::fmu_state::MAGIC;
 use crate::logging;
 use crate::state::{allowed, Call, Interface, ModelState};
 use crate::types::{fmi3LogMessageCallback, fmi3Status};
@@ -29,6 +29,15 @@ impl Standard for Fmi3 {
 
     const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"FMI3inst");
     const STATE_MAGIC: [u8; 8] = MAGIC;
+    /// States an FMU state is never saved in (outside the standard's super state
+    /// "FMU State Settable", or never left alive): a snapshot claiming one is corrupt.
+    const NEVER_SAVED: &'static [ModelState] = &[
+        ModelState::StartAndEnd,
+        ModelState::ConfigurationMode,
+        ModelState::ReconfigurationMode,
+        ModelState::IntermediateUpdateMode,
+        ModelState::Fatal,
+    ];
     const PREFIX: &'static str = "fmi3";
     const FMU_STATE: &'static str = "FMUState";
     const VALUES: &'static str = "values";
@@ -78,9 +87,6 @@ impl Standard for Fmi3 {
         }
     }
 
-    fn check_saved_state(state: &ModelState) -> Result<(), String> {
-        check_saved_state(state)
-    }
 
     fn foreign_state(kind: FmuKind, state: ModelState) -> bool {
         match kind {
@@ -100,14 +106,19 @@ impl Standard for Fmi3 {
         logging::debug_logging(enabled, on, named)
     }
 
+    fn text(message: &str) -> String {
+        logging::escape(message)
+    }
+
+    /// The callback names no instance: the environment tells the host which.
     unsafe fn emit(
         callback: fmi3LogMessageCallback,
         environment: *mut c_void,
         _instance_name: &CStr,
         status: fmi3Status,
         category: &CStr,
-        message: &str,
+        text: &CStr,
     ) {
-        unsafe { logging::emit(callback, environment, status, category, message) }
+        unsafe { callback(environment, status, category.as_ptr(), text.as_ptr()) }
     }
 }

@@ -6,6 +6,7 @@
 
 mod access;
 mod fmu_state;
+mod layer_macro;
 mod lifecycle;
 mod model_exchange;
 mod run;

@@ -76,7 +76,7 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
     }
 
     /// The models behind the layers have no event indicators: `n` must be 0.
-    pub fn get_event_indicators(&self, indicators: &[f64]) -> CallResult<S::Status> {
+    pub fn get_event_indicators(&self, indicators: &mut [f64]) -> CallResult<S::Status> {
         if indicators.is_empty() {
             Ok(S::Status::OK)
         } else {

@@ -42,10 +42,9 @@ use crate::state::{Call, ModelState};
 use crate::types::*;
 use fmi_core::{FmiModel, Severity, ValueReference};
 use fmi_layer_core::instance::{check_name, name_or_null};
-use fmi_layer_core::{Core, Layer};
+use fmi_layer_core::Core;
 use std::ffi::CStr;
 use std::fmt;
-use std::ops::{Deref, DerefMut};
 
 pub use fmi_layer_core::{communication_tolerance, FmuKind};
 
@@ -66,36 +65,7 @@ pub struct Instance<M: FmiModel> {
     core: Core<Fmi2, M>,
 }
 
-// SAFETY: `repr(C)` with the `Core` first.
-unsafe impl<M: FmiModel> Layer for Instance<M> {
-    type Std = Fmi2;
-    type Model = M;
-    fn core(&self) -> &Core<Fmi2, M> {
-        &self.core
-    }
-    fn core_mut(&mut self) -> &mut Core<Fmi2, M> {
-        &mut self.core
-    }
-}
-
-impl<M: FmiModel> Deref for Instance<M> {
-    type Target = Core<Fmi2, M>;
-    fn deref(&self) -> &Self::Target {
-        &self.core
-    }
-}
-
-impl<M: FmiModel> DerefMut for Instance<M> {
-    fn deref_mut(&mut self) -> &mut Self::Target {
-        &mut self.core
-    }
-}
-
-impl<M: FmiModel> fmt::Debug for Instance<M> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        self.core.fmt(f)
-    }
-}
+fmi_layer_core::layer_instance!(Instance, Fmi2);
 
 impl<M: FmiModel> Instance<M> {
     /// The value of the first field of a live instance.

@@ -1,5 +1,5 @@
-//! fmi3GetVersion, fmi3SetDebugLogging, instantiation and freeing, the
-//! initialization mode, fmi3EnterEventMode, fmi3Terminate, fmi3Reset.
+//! fmi3GetVersion, instantiation and freeing, fmi3EnterInitializationMode
+//! (the lifecycle calls both standards share are `fmi_layer_core::ffi`'s).
 
 use super::*;
 use crate::instance::CoSimulationArgs;
@@ -9,25 +9,6 @@ use crate::state::ModelState;
 #[must_use]
 pub fn get_version() -> *const c_char {
     fmi3Version.as_ptr()
-}
-
-pub unsafe extern "C" fn set_debug_logging<M: FmiModel>(
-    c: fmi3Instance,
-    logging_on: fmi3Boolean,
-    n_categories: usize,
-    categories: *const fmi3String,
-) -> fmi3Status {
-    unsafe {
-        with::<M>(
-            c,
-            Call::SetDebugLogging,
-            format_args!("loggingOn={}, nCategories={n_categories}", logging_on.0),
-            |i| {
-                let names = c_strings(categories, n_categories, "categories")?;
-                i.set_debug_logging(logging_on.is_true(), &names)
-            },
-        )
-    }
 }
 
 /// `NULL` instead of a panic, a bad argument or a refused instantiation.
@@ -182,26 +163,3 @@ pub unsafe extern "C" fn enter_initialization_mode<M: FmiModel>(
     }
 }
 
-pub unsafe extern "C" fn exit_initialization_mode<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::ExitInitializationMode, format_args!(""), |i| {
-            i.exit_initialization_mode()
-        })
-    }
-}
-
-pub unsafe extern "C" fn enter_event_mode<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::EnterEventMode, format_args!(""), |i| {
-            i.enter_event_mode()
-        })
-    }
-}
-
-pub unsafe extern "C" fn terminate<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe { with::<M>(c, Call::Terminate, format_args!(""), |i| i.terminate()) }
-}
-
-pub unsafe extern "C" fn reset<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe { with::<M>(c, Call::Reset, format_args!(""), |i| i.reset()) }
-}

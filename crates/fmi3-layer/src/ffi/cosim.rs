@@ -1,6 +1,5 @@
 //! Co-Simulation: fmi3DoStep (see `instance::intermediate` for the
-//! re-entrant intermediate updates), fmi3EnterStepMode,
-//! fmi3GetOutputDerivatives.
+//! re-entrant intermediate updates), fmi3GetOutputDerivatives.
 
 use super::*;
 
@@ -46,14 +45,6 @@ pub unsafe extern "C" fn do_step<M: FmiModel>(
         status
     }));
     outcome.unwrap_or(fmi3Status::fmi3Fatal)
-}
-
-pub unsafe extern "C" fn enter_step_mode<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::EnterStepMode, format_args!(""), |i| {
-            i.enter_step_mode()
-        })
-    }
 }
 
 pub unsafe extern "C" fn get_output_derivatives<M: FmiModel>(

@@ -27,7 +27,6 @@
 mod common;
 mod cosim;
 mod derivatives;
-mod fmu_state;
 mod model_exchange;
 mod unsupported;
 mod values;
@@ -35,7 +34,6 @@ mod values;
 pub use common::*;
 pub use cosim::*;
 pub use derivatives::*;
-pub use fmu_state::*;
 pub use model_exchange::*;
 pub use unsupported::*;
 pub use values::*;

@@ -1,5 +1,7 @@
-//! Model Exchange: continuous-time mode, time, states, derivatives, and
-//! fmi3UpdateDiscreteStates / fmi3EvaluateDiscreteStates (common to both interfaces).
+//! Model Exchange, the C functions only FMI 3.0 has (the others are
+//! `fmi_layer_core::ffi`'s): fmi3UpdateDiscreteStates (common to both
+//! interfaces), fmi3CompletedIntegratorStep, the numbers of states and event
+//! indicators.
 
 use super::*;
 use crate::instance::DiscreteUpdate;
@@ -41,22 +43,6 @@ pub unsafe extern "C" fn update_discrete_states<M: FmiModel>(
     }
 }
 
-pub unsafe extern "C" fn evaluate_discrete_states<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::EvaluateDiscreteStates, format_args!(""), |i| {
-            i.evaluate_discrete_states()
-        })
-    }
-}
-
-pub unsafe extern "C" fn enter_continuous_time_mode<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::EnterContinuousTimeMode, format_args!(""), |i| {
-            i.enter_continuous_time_mode()
-        })
-    }
-}
-
 /// `noSetFMUStatePriorToCurrentPoint` is ignored (states are always kept).
 pub unsafe extern "C" fn completed_integrator_step<M: FmiModel>(
     c: fmi3Instance,
@@ -75,74 +61,6 @@ pub unsafe extern "C" fn completed_integrator_step<M: FmiModel>(
         })
     }
 }
-
-pub unsafe extern "C" fn set_time<M: FmiModel>(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::SetTime, format_args!("time={time}"), |i| {
-            i.set_time(time)
-        })
-    }
-}
-
-pub unsafe extern "C" fn set_continuous_states<M: FmiModel>(
-    c: fmi3Instance,
-    x: *const fmi3Float64,
-    nx: usize,
-) -> fmi3Status {
-    unsafe {
-        with::<M>(
-            c,
-            Call::SetContinuousStates,
-            format_args!("nContinuousStates={nx}"),
-            |i| {
-                let x = input(x, nx, "continuousStates")?;
-                i.set_continuous_states(x)
-            },
-        )
-    }
-}
-
-macro_rules! state_vector {
-    ($name:ident, $call:ident, $method:ident, $what:literal) => {
-        pub unsafe extern "C" fn $name<M: FmiModel>(
-            c: fmi3Instance,
-            values: *mut fmi3Float64,
-            n: usize,
-        ) -> fmi3Status {
-            unsafe {
-                with::<M>(c, Call::$call, format_args!("n={n}"), |i| {
-                    let v = output(values, n, $what)?;
-                    i.$method(v)
-                })
-            }
-        }
-    };
-}
-
-state_vector!(
-    get_continuous_state_derivatives,
-    GetContinuousStateDerivatives,
-    get_derivatives,
-    "derivatives"
-);
-state_vector!(
-    get_event_indicators,
-    GetEventIndicators,
-    get_event_indicators,
-    "eventIndicators"
-);
-state_vector!(
-    get_continuous_states,
-    GetContinuousStates,
-    get_continuous_states,
-    "continuousStates"
-);
-state_vector!(
-    get_nominals_of_continuous_states,
-    GetNominalsOfContinuousStates,
-    get_nominals_of_continuous_states,
-    "nominals"
-);
 
 pub unsafe extern "C" fn get_number_of_event_indicators<M: FmiModel>(
     c: fmi3Instance,

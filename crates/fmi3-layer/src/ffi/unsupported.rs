@@ -1,24 +1,9 @@
 //! The functions of capabilities this layer's models do not have (clocks,
-//! configuration mode, per-element dependencies, Scheduled Execution): the
-//! arguments are checked like any others, then `instance::unsupported` says why.
+//! per-element dependencies, Scheduled Execution; configuration mode is a
+//! call of the instance only): the arguments are checked like any others,
+//! then `instance::unsupported` says why.
 
 use super::*;
-
-pub unsafe extern "C" fn enter_configuration_mode<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::EnterConfigurationMode, format_args!(""), |i| {
-            i.enter_configuration_mode()
-        })
-    }
-}
-
-pub unsafe extern "C" fn exit_configuration_mode<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::ExitConfigurationMode, format_args!(""), |i| {
-            i.exit_configuration_mode()
-        })
-    }
-}
 
 pub unsafe extern "C" fn get_number_of_variable_dependencies<M: FmiModel>(
     c: fmi3Instance,

@@ -10,6 +10,9 @@
 
 #![allow(clippy::missing_safety_doc)] // the module's "# Safety" section covers every function
 
+mod calls;
+pub use calls::*;
+
 use crate::failure::{CallResult, Failure};
 use crate::instance::{run, Layer};
 use crate::standard::{Standard, Status};
