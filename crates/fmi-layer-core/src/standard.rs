@@ -57,8 +57,17 @@ pub trait Standard: Sized + 'static {
     const PREFIX: &'static str;
     /// How the standard spells an FMU state in its names (`FMUstate`, `FMUState`).
     const FMU_STATE: &'static str;
+    /// The name of the value-reference array of fmiXGet/Set* in messages.
+    const VRS: &'static str;
     /// The name of the value array of fmiXGet/Set* in messages.
     const VALUES: &'static str;
+    /// The name of the array of derivative orders in messages.
+    const ORDERS: &'static str;
+    /// The names of the arrays of fmiXGetDirectionalDerivative in messages:
+    /// unknowns, knowns, seed, sensitivity.
+    const PARTIALS: [&'static str; 4];
+    /// The name of string `k` (value reference `vr`) of fmiXSetString in messages.
+    fn string_name(k: usize, vr: u32) -> String;
     /// Said after a length mismatch of arrays.
     const LEN_NOTE: &'static str;
     /// The name of the number of continuous states in messages.

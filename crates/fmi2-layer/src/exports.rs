@@ -62,13 +62,13 @@ macro_rules! __fmi2_functions {
                 }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { ffi::free_instance::<M>(c) }
+                unsafe { shared::free_instance::<I>(c, Call::FreeInstance) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetupExperiment(
                 c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real, startTime: fmi2Real,
                 stopTimeDefined: fmi2Boolean, stopTime: fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::setup_experiment::<M>(c, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime) }
+                unsafe { shared::experiment::<I>(c, Call::SetupExperiment, (toleranceDefined != fmi2False).then_some(tolerance), startTime, (stopTimeDefined != fmi2False).then_some(stopTime), |i, tol, start, stop| i.setup_experiment(tol, start, stop, false)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
                 unsafe { shared::simple::<I>(c, Call::EnterInitializationMode, |i| i.enter_initialization_mode()) }
@@ -85,42 +85,42 @@ macro_rules! __fmi2_functions {
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetReal(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::get_real::<M>(c, vr, nvr, value) }
+                unsafe { shared::get_values::<I, _>(c, Call::GetReal, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.get_real(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetInteger(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer,
             ) -> fmi2Status {
-                unsafe { ffi::get_integer::<M>(c, vr, nvr, value) }
+                unsafe { shared::get_values::<I, _>(c, Call::GetInteger, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.get_integer(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetBoolean(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { ffi::get_boolean::<M>(c, vr, nvr, value) }
+                unsafe { shared::get_values::<I, _>(c, Call::GetBoolean, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.get_boolean(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetString(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String,
             ) -> fmi2Status {
-                unsafe { ffi::get_string::<M>(c, vr, nvr, value) }
+                unsafe { shared::get_values::<I, _>(c, Call::GetString, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.get_string(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetReal(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::set_real::<M>(c, vr, nvr, value) }
+                unsafe { shared::set_values::<I, _>(c, Call::SetReal, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.set_real(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetInteger(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer,
             ) -> fmi2Status {
-                unsafe { ffi::set_integer::<M>(c, vr, nvr, value) }
+                unsafe { shared::set_values::<I, _>(c, Call::SetInteger, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.set_integer(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetBoolean(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { ffi::set_boolean::<M>(c, vr, nvr, value) }
+                unsafe { shared::set_values::<I, _>(c, Call::SetBoolean, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.set_boolean(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetString(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String,
             ) -> fmi2Status {
-                unsafe { ffi::set_string::<M>(c, vr, nvr, value) }
+                unsafe { shared::set_strings::<I>(c, Call::SetString, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.set_string(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
                 unsafe { shared::get_fmu_state::<I>(c, Call::GetFMUstate, FMUstate) }
@@ -151,7 +151,7 @@ macro_rules! __fmi2_functions {
                 vKnown_ref: *const fmi2ValueReference, nKnown: usize, dvKnown: *const fmi2Real, dvUnknown: *mut fmi2Real,
             ) -> fmi2Status {
                 unsafe {
-                    ffi::get_directional_derivative::<M>(c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown)
+                    shared::partial_derivative::<I>(c, Call::GetDirectionalDerivative, format_args!("nUnknown={nUnknown}, nKnown={nKnown}"), (vUnknown_ref, nUnknown), (vKnown_ref, nKnown), (dvKnown, nKnown), (dvUnknown, nUnknown), |i, u, k, s, o| i.get_directional_derivative(u, k, s, o))
                 }
             }
 
@@ -172,7 +172,7 @@ macro_rules! __fmi2_functions {
                 enterEventMode: *mut fmi2Boolean, terminateSimulation: *mut fmi2Boolean,
             ) -> fmi2Status {
                 unsafe {
-                    ffi::completed_integrator_step::<M>(c, noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation)
+                    shared::completed_integrator_step::<I, _>(c, Call::CompletedIntegratorStep, enterEventMode, terminateSimulation)
                 }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
@@ -215,7 +215,7 @@ macro_rules! __fmi2_functions {
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
                 order: *const fmi2Integer, value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::get_real_output_derivatives::<M>(c, vr, nvr, order, value) }
+                unsafe { shared::output_derivatives::<I>(c, Call::GetRealOutputDerivatives, format_args!("nvr={nvr}"), (vr, nvr), order, (value, nvr), |i, vr, k, v| i.get_real_output_derivatives(vr, k, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2DoStep(
                 c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real,

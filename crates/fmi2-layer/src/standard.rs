@@ -38,7 +38,10 @@ impl Standard for Fmi2 {
     ];
     const PREFIX: &'static str = "fmi2";
     const FMU_STATE: &'static str = "FMUstate";
+    const VRS: &'static str = "vr";
     const VALUES: &'static str = "value";
+    const ORDERS: &'static str = "order";
+    const PARTIALS: [&'static str; 4] = ["vUnknown_ref", "vKnown_ref", "dvKnown", "dvUnknown"];
     const LEN_NOTE: &'static str = "";
     const NX: &'static str = "nx";
     const NI: &'static str = "ni";
@@ -58,6 +61,10 @@ impl Standard for Fmi2 {
     const STEP_MODE: ModelState = ModelState::StepComplete;
     const TERMINATED: ModelState = ModelState::Terminated;
     const FATAL: ModelState = ModelState::Fatal;
+
+    fn string_name(k: usize, vr: u32) -> String {
+        format!("value[{k}] (vr {vr})")
+    }
 
     fn call_name(call: Call) -> &'static str {
         call.name()

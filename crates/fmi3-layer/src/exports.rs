@@ -57,10 +57,10 @@ macro_rules! __fmi3_functions {
                 unsafe { ffi::instantiate_scheduled_execution::<M>(instanceName, instantiationToken, resourcePath, visible, loggingOn, instanceEnvironment, logMessage, clockUpdate, lockPreemption, unlockPreemption) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-                unsafe { ffi::free_instance::<M>(instance) }
+                unsafe { shared::free_instance::<I>(instance, Call::FreeInstance) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3EnterInitializationMode(instance: fmi3Instance, toleranceDefined: fmi3Boolean, tolerance: fmi3Float64, startTime: fmi3Float64, stopTimeDefined: fmi3Boolean, stopTime: fmi3Float64) -> fmi3Status {
-                unsafe { ffi::enter_initialization_mode::<M>(instance, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime) }
+                unsafe { shared::experiment::<I>(instance, Call::EnterInitializationMode, toleranceDefined.is_true().then_some(tolerance), startTime, stopTimeDefined.is_true().then_some(stopTime), |i, tol, start, stop| i.enter_initialization_mode(tol, start, stop)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
                 unsafe { shared::simple::<I>(instance, Call::ExitInitializationMode, |i| i.exit_initialization_mode()) }
@@ -75,40 +75,40 @@ macro_rules! __fmi3_functions {
                 unsafe { shared::simple::<I>(instance, Call::Reset, |i| i.reset()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetFloat32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Float32, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_float32::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetFloat32, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_none("Float32", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetFloat64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Float64, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_float64::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetFloat64, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_float64(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetInt8(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int8, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_int8::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetInt8, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_none("Int8", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetUInt8(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt8, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_uint8::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetUInt8, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_none("UInt8", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetInt16(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int16, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_int16::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetInt16, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_none("Int16", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetUInt16(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt16, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_uint16::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetUInt16, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_none("UInt16", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetInt32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int32, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_int32::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetInt32, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_int32(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetUInt32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt32, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_uint32::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetUInt32, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_none("UInt32", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetInt64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int64, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_int64::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetInt64, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_none("Int64", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetUInt64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt64, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_uint64::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetUInt64, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_none("UInt64", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetBoolean(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Boolean, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_boolean::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetBoolean, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_boolean(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetString(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3String, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_string::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::get_values::<I, _>(instance, Call::GetString, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.get_string(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetBinary(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize) -> fmi3Status {
                 unsafe { ffi::get_binary::<M>(instance, valueReferences, nValueReferences, valueSizes, values, nValues) }
@@ -117,40 +117,40 @@ macro_rules! __fmi3_functions {
                 unsafe { ffi::get_clock::<M>(instance, valueReferences, nValueReferences, values) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetFloat32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3Float32, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_float32::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetFloat32, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_none("Float32", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetFloat64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3Float64, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_float64::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetFloat64, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_float64(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetInt8(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3Int8, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_int8::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetInt8, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_none("Int8", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetUInt8(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3UInt8, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_uint8::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetUInt8, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_none("UInt8", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetInt16(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3Int16, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_int16::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetInt16, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_none("Int16", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetUInt16(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3UInt16, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_uint16::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetUInt16, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_none("UInt16", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetInt32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3Int32, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_int32::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetInt32, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_int32(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetUInt32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3UInt32, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_uint32::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetUInt32, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_none("UInt32", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetInt64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3Int64, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_int64::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetInt64, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_none("Int64", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetUInt64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3UInt64, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_uint64::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetUInt64, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_none("UInt64", vr, v.len())) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetBoolean(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3Boolean, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_boolean::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_values::<I, _>(instance, Call::SetBoolean, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_boolean(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetString(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3String, nValues: usize) -> fmi3Status {
-                unsafe { ffi::set_string::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+                unsafe { shared::set_strings::<I>(instance, Call::SetString, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), (values, nValues), |i, vr, v| i.set_string(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetBinary(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, valueSizes: *const usize, values: *const fmi3Binary, nValues: usize) -> fmi3Status {
                 unsafe { ffi::set_binary::<M>(instance, valueReferences, nValueReferences, valueSizes, values, nValues) }
@@ -183,10 +183,10 @@ macro_rules! __fmi3_functions {
                 unsafe { shared::deserialize_fmu_state::<I>(instance, Call::DeserializeFMUState, serializedState, size, FMUState) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetDirectionalDerivative(instance: fmi3Instance, unknowns: *const fmi3ValueReference, nUnknowns: usize, knowns: *const fmi3ValueReference, nKnowns: usize, seed: *const fmi3Float64, nSeed: usize, sensitivity: *mut fmi3Float64, nSensitivity: usize) -> fmi3Status {
-                unsafe { ffi::get_directional_derivative::<M>(instance, unknowns, nUnknowns, knowns, nKnowns, seed, nSeed, sensitivity, nSensitivity) }
+                unsafe { shared::partial_derivative::<I>(instance, Call::GetDirectionalDerivative, format_args!("nUnknowns={nUnknowns}, nKnowns={nKnowns}, nSeed={nSeed}, nSensitivity={nSensitivity}"), (unknowns, nUnknowns), (knowns, nKnowns), (seed, nSeed), (sensitivity, nSensitivity), |i, u, k, s, o| i.get_directional_derivative(u, k, s, o)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetAdjointDerivative(instance: fmi3Instance, unknowns: *const fmi3ValueReference, nUnknowns: usize, knowns: *const fmi3ValueReference, nKnowns: usize, seed: *const fmi3Float64, nSeed: usize, sensitivity: *mut fmi3Float64, nSensitivity: usize) -> fmi3Status {
-                unsafe { ffi::get_adjoint_derivative::<M>(instance, unknowns, nUnknowns, knowns, nKnowns, seed, nSeed, sensitivity, nSensitivity) }
+                unsafe { shared::partial_derivative::<I>(instance, Call::GetAdjointDerivative, format_args!("nUnknowns={nUnknowns}, nKnowns={nKnowns}, nSeed={nSeed}, nSensitivity={nSensitivity}"), (unknowns, nUnknowns), (knowns, nKnowns), (seed, nSeed), (sensitivity, nSensitivity), |i, u, k, s, o| i.get_adjoint_derivative(u, k, s, o)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
                 unsafe { shared::simple::<I>(instance, Call::EnterConfigurationMode, |i| i.enter_configuration_mode()) }
@@ -228,7 +228,7 @@ macro_rules! __fmi3_functions {
                 unsafe { shared::simple::<I>(instance, Call::EnterContinuousTimeMode, |i| i.enter_continuous_time_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3CompletedIntegratorStep(instance: fmi3Instance, noSetFMUStatePriorToCurrentPoint: fmi3Boolean, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) -> fmi3Status {
-                unsafe { ffi::completed_integrator_step::<M>(instance, noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation) }
+                unsafe { shared::completed_integrator_step::<I, _>(instance, Call::CompletedIntegratorStep, enterEventMode, terminateSimulation) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
                 unsafe { shared::set_time::<I>(instance, Call::SetTime, time) }
@@ -258,7 +258,7 @@ macro_rules! __fmi3_functions {
                 unsafe { shared::simple::<I>(instance, Call::EnterStepMode, |i| i.enter_step_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetOutputDerivatives(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, orders: *const fmi3Int32, values: *mut fmi3Float64, nValues: usize) -> fmi3Status {
-                unsafe { ffi::get_output_derivatives::<M>(instance, valueReferences, nValueReferences, orders, values, nValues) }
+                unsafe { shared::output_derivatives::<I>(instance, Call::GetOutputDerivatives, format_args!("nValueReferences={nValueReferences}, nValues={nValues}"), (valueReferences, nValueReferences), orders, (values, nValues), |i, vr, k, v| i.get_output_derivatives(vr, k, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3DoStep(instance: fmi3Instance, currentCommunicationPoint: fmi3Float64, communicationStepSize: fmi3Float64, noSetFMUStatePriorToCurrentPoint: fmi3Boolean, eventHandlingNeeded: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean, earlyReturn: *mut fmi3Boolean, lastSuccessfulTime: *mut fmi3Float64) -> fmi3Status {
                 unsafe { ffi::do_step::<M>(instance, currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint, eventHandlingNeeded, terminateSimulation, earlyReturn, lastSuccessfulTime) }

@@ -40,7 +40,10 @@ impl Standard for Fmi3 {
     ];
     const PREFIX: &'static str = "fmi3";
     const FMU_STATE: &'static str = "FMUState";
+    const VRS: &'static str = "valueReferences";
     const VALUES: &'static str = "values";
+    const ORDERS: &'static str = "orders";
+    const PARTIALS: [&'static str; 4] = ["unknowns", "knowns", "seed", "sensitivity"];
     const LEN_NOTE: &'static str = " (every variable of this FMU is a scalar)";
     const NX: &'static str = "nContinuousStates";
     const NI: &'static str = "nEventIndicators";
@@ -58,6 +61,11 @@ impl Standard for Fmi3 {
     const STEP_MODE: ModelState = ModelState::StepMode;
     const TERMINATED: ModelState = ModelState::Terminated;
     const FATAL: ModelState = ModelState::Fatal;
+
+    fn string_name(k: usize, vr: u32) -> String {
+        let _ = vr;
+        format!("values[{k}]")
+    }
 
     fn call_name(call: Call) -> &'static str {
         call.name()

@@ -163,3 +163,72 @@ pub unsafe fn state_vector<I: Layer>(
         })
     }
 }
+
+/// fmiXFreeInstance: frees the instance and every FMU state it still owns,
+/// in any state (also Fatal), except from inside its own step's callback
+/// (the step still needs it: refused with a message). NULL or unrecognised
+/// pointers are ignored.
+pub unsafe fn free_instance<I: Layer>(c: *mut c_void, call: CallOf<I>) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        let Some(inst) = (unsafe { instance::<I>(c) }) else {
+            return;
+        };
+        let core = inst.core();
+        let name = I::Std::call_name(call);
+        if core.stepped.is_some() {
+            core.log.report(
+                StatusOf::<I>::ERROR,
+                &format!(
+                    "{name}: illegal call sequence: {name} in state {} (from inside {}DoStep); \
+                     the instance is not freed",
+                    core.state,
+                    I::Std::PREFIX
+                ),
+            );
+            return;
+        }
+        core.log
+            .debug(fmi_core::log::LogCategory::All, format_args!("{name}()"));
+        drop(unsafe { Box::from_raw(inst as *mut I) });
+    }));
+}
+
+/// fmi2SetupExperiment, fmi3EnterInitializationMode: the experiment
+/// (`None`: not defined) to `f`.
+pub unsafe fn experiment<I: Layer>(
+    c: *mut c_void,
+    call: CallOf<I>,
+    tolerance: Option<f64>,
+    start_time: f64,
+    stop_time: Option<f64>,
+    f: impl FnOnce(&mut I, Option<f64>, f64, Option<f64>) -> CallResult<StatusOf<I>>,
+) -> StatusOf<I> {
+    let (tol, stop) = (Defined(tolerance), Defined(stop_time));
+    unsafe {
+        with::<I>(
+            c,
+            call,
+            format_args!("tolerance={tol}, startTime={start_time}, stopTime={stop}"),
+            |i| f(i, tolerance, start_time, stop_time),
+        )
+    }
+}
+
+/// fmiXCompletedIntegratorStep: never asks for an event or to terminate (no
+/// step events); `B` is the standard's Boolean.
+pub unsafe fn completed_integrator_step<I: Layer, B: From<bool>>(
+    c: *mut c_void,
+    call: CallOf<I>,
+    enter_event_mode: *mut B,
+    terminate_simulation: *mut B,
+) -> StatusOf<I> {
+    unsafe {
+        with::<I>(c, call, format_args!(""), |_| {
+            let ev = out_ref(enter_event_mode, "enterEventMode")?;
+            let term = out_ref(terminate_simulation, "terminateSimulation")?;
+            *ev = false.into();
+            *term = false.into();
+            Ok(StatusOf::<I>::OK)
+        })
+    }
+}

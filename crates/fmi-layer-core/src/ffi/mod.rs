@@ -11,7 +11,9 @@
 #![allow(clippy::missing_safety_doc)] // the module's "# Safety" section covers every function
 
 mod calls;
+mod values;
 pub use calls::*;
+pub use values::*;
 
 use crate::failure::{CallResult, Failure};
 use crate::instance::{run, Layer};

@@ -5,6 +5,7 @@
 //! file per concern; [`run`] runs any call of a layer's instance.
 
 mod access;
+mod derivatives;
 mod fmu_state;
 mod layer_macro;
 mod lifecycle;

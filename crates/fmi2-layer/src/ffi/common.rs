@@ -3,7 +3,6 @@
 //! `fmi_layer_core::ffi`'s).
 
 use super::*;
-use fmi_layer_core::ffi::instance;
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -48,40 +47,3 @@ pub unsafe extern "C" fn instantiate<M: FmiModel>(
     made.unwrap_or(std::ptr::null_mut())
 }
 
-/// Frees the instance and every FMU state it still owns, in any state
-/// (also Fatal). NULL or unrecognised pointers are ignored.
-pub unsafe extern "C" fn free_instance<M: FmiModel>(c: fmi2Component) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        if let Some(inst) = unsafe { instance::<Instance<M>>(c) } {
-            inst.logger().debug(
-                crate::logging::LogCategory::All,
-                format_args!("fmi2FreeInstance()"),
-            );
-            drop(unsafe { Box::from_raw(inst as *mut Instance<M>) });
-        }
-    }));
-}
-
-pub unsafe extern "C" fn setup_experiment<M: FmiModel>(
-    c: fmi2Component,
-    tolerance_defined: fmi2Boolean,
-    tolerance: fmi2Real,
-    start_time: fmi2Real,
-    stop_time_defined: fmi2Boolean,
-    stop_time: fmi2Real,
-) -> fmi2Status {
-    let tol = (tolerance_defined != fmi2False).then_some(tolerance);
-    let stop = (stop_time_defined != fmi2False).then_some(stop_time);
-    unsafe {
-        with::<M>(
-            c,
-            Call::SetupExperiment,
-            format_args!(
-                "tolerance={}, startTime={start_time}, stopTime={}",
-                Defined(tol),
-                Defined(stop)
-            ),
-            |i| i.setup_experiment(tol, start_time, stop, false),
-        )
-    }
-}

@@ -24,28 +24,6 @@ pub unsafe extern "C" fn set_real_input_derivatives<M: FmiModel>(
     }
 }
 
-pub unsafe extern "C" fn get_real_output_derivatives<M: FmiModel>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    order: *const fmi2Integer,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    unsafe {
-        with::<M>(
-            c,
-            Call::GetRealOutputDerivatives,
-            format_args!("nvr={nvr}"),
-            |i| {
-                let vr = input(vr, nvr, "vr")?;
-                let order = input(order, nvr, "order")?;
-                let value = output(value, nvr, "value")?;
-                i.get_real_output_derivatives(vr, order, value)
-            },
-        )
-    }
-}
-
 /// `noSetFMUStatePriorToCurrentPoint` is ignored (states are always kept).
 pub unsafe extern "C" fn do_step<M: FmiModel>(
     c: fmi2Component,

@@ -31,14 +31,10 @@ use fmi_core::FmiModel;
 
 mod common;
 mod cosim;
-mod derivatives;
 mod model_exchange;
-mod values;
 
 pub use common::*;
 pub use cosim::*;
-pub use derivatives::*;
 pub use model_exchange::*;
-pub use values::*;
 
 fmi_layer_core::layer_ffi!(Instance, fmi2Status);

@@ -23,20 +23,16 @@ impl<M: FmiModel> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
+    /// The model checks every value reference and order.
     pub fn get_real_output_derivatives(
         &self,
         vr: &[ValueReference],
         order: &[i32],
         out: &mut [f64],
     ) -> CallResult {
-        need_len("order", order.len(), vr.len())?;
-        need_len("value", out.len(), vr.len())?;
-        for (i, ((&r, &k), o)) in vr.iter().zip(order).zip(out.iter_mut()).enumerate() {
-            *o = self.model.get_real_output_derivative(r, k).map_err(|e| {
-                Failure::model(e, false, format_args!("vr[{i}] = {r}, order {k}: "))
-            })?;
-        }
-        Ok(fmi2Status::fmi2OK)
+        let any = |_, _| Ok(());
+        let get = M::get_real_output_derivative;
+        self.core.output_derivatives(vr, order, out, any, get)
     }
 
     /// See the module documentation for the statuses; the new time is `t + h`.

@@ -32,7 +32,6 @@
 //!   legal any more except fmi2FreeInstance (always honoured, to free memory).
 
 mod cosim;
-mod derivatives;
 mod model_exchange;
 mod values;
 

@@ -1,5 +1,5 @@
 //! Model Exchange, the calls only FMI 2.0 has (the rest is
-//! `fmi_layer_core`'s): fmi2NewDiscreteStates, fmi2CompletedIntegratorStep.
+//! `fmi_layer_core`'s): fmi2NewDiscreteStates.
 //!
 //! The calling sequence of FMI 2.0.4 section 3.2.3 (the legal states are in
 //! `state::Call::legal_states`): fmi2ExitInitializationMode -> EventMode;
@@ -22,17 +22,6 @@ impl<M: FmiModel> Instance<M> {
             nextEventTimeDefined: fmi2False,
             nextEventTime: 0.0,
         };
-        Ok(fmi2Status::fmi2OK)
-    }
-
-    /// Never asks for an event or to terminate (no step events).
-    pub fn completed_integrator_step(
-        &mut self,
-        enter_event_mode: &mut fmi2Boolean,
-        terminate_simulation: &mut fmi2Boolean,
-    ) -> CallResult {
-        *enter_event_mode = fmi2False;
-        *terminate_simulation = fmi2False;
         Ok(fmi2Status::fmi2OK)
     }
 }

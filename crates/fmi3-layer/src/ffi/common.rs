@@ -3,8 +3,6 @@
 
 use super::*;
 use crate::instance::CoSimulationArgs;
-use crate::logging::LogCategory;
-use crate::state::ModelState;
 
 #[must_use]
 pub fn get_version() -> *const c_char {
@@ -115,51 +113,5 @@ pub unsafe extern "C" fn instantiate_scheduled_execution<M: FmiModel>(
             );
     }));
     std::ptr::null_mut()
-}
-
-/// Frees the instance and every FMU state it still owns, in any state (also
-/// Fatal), except from inside its own fmi3DoStep (an intermediate-update
-/// callback): that is refused with a message, the step still needs it. NULL
-/// or unrecognised pointers are ignored.
-pub unsafe extern "C" fn free_instance<M: FmiModel>(c: fmi3Instance) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        if let Some(inst) = unsafe { instance::<Instance<M>>(c) } {
-            if inst.state() == ModelState::IntermediateUpdateMode {
-                inst.logger().report(
-                    fmi3Status::fmi3Error,
-                    "fmi3FreeInstance: illegal call sequence: fmi3FreeInstance in state \
-                     IntermediateUpdateMode (from inside fmi3DoStep); the instance is not freed",
-                );
-                return;
-            }
-            inst.logger()
-                .debug(LogCategory::All, format_args!("fmi3FreeInstance()"));
-            drop(unsafe { Box::from_raw(inst as *mut Instance<M>) });
-        }
-    }));
-}
-
-pub unsafe extern "C" fn enter_initialization_mode<M: FmiModel>(
-    c: fmi3Instance,
-    tolerance_defined: fmi3Boolean,
-    tolerance: fmi3Float64,
-    start_time: fmi3Float64,
-    stop_time_defined: fmi3Boolean,
-    stop_time: fmi3Float64,
-) -> fmi3Status {
-    let tol = tolerance_defined.is_true().then_some(tolerance);
-    let stop = stop_time_defined.is_true().then_some(stop_time);
-    unsafe {
-        with::<M>(
-            c,
-            Call::EnterInitializationMode,
-            format_args!(
-                "tolerance={}, startTime={start_time}, stopTime={}",
-                Defined(tol),
-                Defined(stop)
-            ),
-            |i| i.enter_initialization_mode(tol, start_time, stop),
-        )
-    }
 }
 

@@ -47,25 +47,3 @@ pub unsafe extern "C" fn do_step<M: FmiModel>(
     outcome.unwrap_or(fmi3Status::fmi3Fatal)
 }
 
-pub unsafe extern "C" fn get_output_derivatives<M: FmiModel>(
-    c: fmi3Instance,
-    value_references: *const fmi3ValueReference,
-    n_value_references: usize,
-    orders: *const fmi3Int32,
-    values: *mut fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    unsafe {
-        with::<M>(
-            c,
-            Call::GetOutputDerivatives,
-            format_args!("nValueReferences={n_value_references}, nValues={n_values}"),
-            |i| {
-                let vr = input(value_references, n_value_references, "valueReferences")?;
-                let orders = input(orders, n_value_references, "orders")?;
-                let values = output(values, n_values, "values")?;
-                i.get_output_derivatives(vr, orders, values)
-            },
-        )
-    }
-}

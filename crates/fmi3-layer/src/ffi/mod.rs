@@ -26,14 +26,12 @@
 
 mod common;
 mod cosim;
-mod derivatives;
 mod model_exchange;
 mod unsupported;
 mod values;
 
 pub use common::*;
 pub use cosim::*;
-pub use derivatives::*;
 pub use model_exchange::*;
 pub use unsupported::*;
 pub use values::*;
@@ -42,7 +40,7 @@ use super::instance::{Failure, Instance};
 use super::state::Call;
 use super::types::*;
 use fmi_core::FmiModel;
-use fmi_layer_core::ffi::{instance, instance_ptr, utf8};
+use fmi_layer_core::ffi::instance_ptr;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 

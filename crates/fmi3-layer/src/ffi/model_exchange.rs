@@ -43,25 +43,6 @@ pub unsafe extern "C" fn update_discrete_states<M: FmiModel>(
     }
 }
 
-/// `noSetFMUStatePriorToCurrentPoint` is ignored (states are always kept).
-pub unsafe extern "C" fn completed_integrator_step<M: FmiModel>(
-    c: fmi3Instance,
-    _no_set_fmu_state_prior_to_current_point: fmi3Boolean,
-    enter_event_mode: *mut fmi3Boolean,
-    terminate_simulation: *mut fmi3Boolean,
-) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::CompletedIntegratorStep, format_args!(""), |i| {
-            let ev = out_ref(enter_event_mode, "enterEventMode")?;
-            let term = out_ref(terminate_simulation, "terminateSimulation")?;
-            let (e, t) = i.completed_integrator_step()?;
-            *ev = e.into();
-            *term = t.into();
-            Ok(fmi3Status::fmi3OK)
-        })
-    }
-}
-
 pub unsafe extern "C" fn get_number_of_event_indicators<M: FmiModel>(
     c: fmi3Instance,
     n: *mut usize,

@@ -66,28 +66,21 @@ impl<M: FmiModel> Instance<M> {
         }
     }
 
-    /// `out[k]` = the `order[k]`-th derivative of output `vr[k]`.
+    /// Of the outputs accessible now, orders from 1.
     pub fn get_output_derivatives(
         &self,
         vr: &[ValueReference],
         order: &[i32],
         out: &mut [f64],
     ) -> CallResult {
-        need_len("orders", order.len(), vr.len())?;
-        need_len("values", out.len(), vr.len())?;
-        let m = self.core.current_model();
-        for (i, ((&r, &k), o)) in vr.iter().zip(order).zip(out.iter_mut()).enumerate() {
-            self.intermediate_get(r)
-                .map_err(|f| Failure::error(format!("vr[{i}] = {r}: {}", f.message)))?;
+        let allowed = |r, k| {
+            self.intermediate_get(r).map_err(|f| f.message)?;
             if k < 1 {
-                return Err(Failure::error(format!(
-                    "vr[{i}] = {r}: order {k} (orders start at 1)"
-                )));
+                return Err(format!("order {k} (orders start at 1)"));
             }
-            *o = m.output_derivative(r, k).map_err(|e| {
-                Failure::model(e, false, format_args!("vr[{i}] = {r}, order {k}: "))
-            })?;
-        }
-        Ok(fmi3Status::fmi3OK)
+            Ok(())
+        };
+        self.core
+            .output_derivatives(vr, order, out, allowed, M::output_derivative)
     }
 }

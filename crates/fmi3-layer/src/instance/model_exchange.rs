@@ -1,7 +1,7 @@
 //! Model Exchange, the calls only FMI 3.0 has (the rest is
 //! `fmi_layer_core`'s): fmi3UpdateDiscreteStates (also the Co-Simulation one,
 //! never reached there: no Event Mode), fmi3EvaluateDiscreteStates,
-//! fmi3CompletedIntegratorStep, the numbers of states and event indicators.
+//! the numbers of states and event indicators.
 //!
 //! The calling sequence of FMI 3.0.2 section 3.2 (the legal states are in
 //! `state::Call::legal_states`): fmi3ExitInitializationMode -> EventMode;
@@ -35,12 +35,6 @@ impl<M: FmiModel> Instance<M> {
     /// providesEvaluateDiscreteStates="false": ignored, as the standard says.
     pub fn evaluate_discrete_states(&mut self) -> CallResult {
         Ok(fmi3Status::fmi3OK)
-    }
-
-    /// Never asks for an event or to terminate (no step events); returns
-    /// `(enterEventMode, terminateSimulation)`.
-    pub fn completed_integrator_step(&mut self) -> CallResult<(bool, bool)> {
-        Ok((false, false))
     }
 
     pub fn get_number_of_event_indicators(&self, n: &mut usize) -> CallResult {
