@@ -162,7 +162,7 @@ macro_rules! __fmi2_functions {
             $(#[$attr])* pub unsafe extern "C" fn fmi2NewDiscreteStates(
                 c: fmi2Component, eventInfo: *mut fmi2EventInfo,
             ) -> fmi2Status {
-                unsafe { ffi::new_discrete_states::<M>(c, eventInfo) }
+                unsafe { shared::out_value::<I, _>(c, Call::NewDiscreteStates, format_args!(""), eventInfo, "eventInfo", |i, info| i.new_discrete_states(info)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
                 unsafe { shared::simple::<I>(c, Call::EnterContinuousTimeMode, |i| i.enter_continuous_time_mode()) }
@@ -209,7 +209,7 @@ macro_rules! __fmi2_functions {
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
                 order: *const fmi2Integer, value: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::set_real_input_derivatives::<M>(c, vr, nvr, order, value) }
+                unsafe { shared::input_derivatives::<I>(c, Call::SetRealInputDerivatives, format_args!("nvr={nvr}"), (vr, nvr), order, value, |i, vr, k, v| i.set_real_input_derivatives(vr, k, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
@@ -231,27 +231,27 @@ macro_rules! __fmi2_functions {
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status,
             ) -> fmi2Status {
-                unsafe { ffi::get_status::<M>(c, s, value) }
+                unsafe { shared::out_value::<I, _>(c, Call::GetStatus, format_args!("s={}", s.0), value, "value", |i, v| i.get_status(s, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetRealStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::get_real_status::<M>(c, s, value) }
+                unsafe { shared::out_value::<I, _>(c, Call::GetRealStatus, format_args!("s={}", s.0), value, "value", |i, v| i.get_real_status(s, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetIntegerStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer,
             ) -> fmi2Status {
-                unsafe { ffi::get_integer_status::<M>(c, s, value) }
+                unsafe { shared::out_value::<I, _>(c, Call::GetIntegerStatus, format_args!("s={}", s.0), value, "value", |i, v| i.get_integer_status(s, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetBooleanStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { ffi::get_boolean_status::<M>(c, s, value) }
+                unsafe { shared::out_value::<I, _>(c, Call::GetBooleanStatus, format_args!("s={}", s.0), value, "value", |i, v| i.get_boolean_status(s, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetStringStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String,
             ) -> fmi2Status {
-                unsafe { ffi::get_string_status::<M>(c, s, value) }
+                unsafe { shared::out_value::<I, _>(c, Call::GetStringStatus, format_args!("s={}", s.0), value, "value", |i, v| i.get_string_status(s, v)) }
             }
 
             /// Compile-time pin: each function has its header typedef's type.

@@ -249,10 +249,10 @@ macro_rules! __fmi3_functions {
                 unsafe { shared::state_vector::<I>(instance, Call::GetNominalsOfContinuousStates, nominals, nContinuousStates, ("n", "nominals"), Core::get_nominals_of_continuous_states) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, nEventIndicators: *mut usize) -> fmi3Status {
-                unsafe { ffi::get_number_of_event_indicators::<M>(instance, nEventIndicators) }
+                unsafe { shared::out_value::<I, _>(instance, Call::GetNumberOfEventIndicators, format_args!(""), nEventIndicators, "nEventIndicators", |i, n| i.get_number_of_event_indicators(n)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, nContinuousStates: *mut usize) -> fmi3Status {
-                unsafe { ffi::get_number_of_continuous_states::<M>(instance, nContinuousStates) }
+                unsafe { shared::out_value::<I, _>(instance, Call::GetNumberOfContinuousStates, format_args!(""), nContinuousStates, "nContinuousStates", |i, n| i.get_number_of_continuous_states(n)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
                 unsafe { shared::simple::<I>(instance, Call::EnterStepMode, |i| i.enter_step_mode()) }

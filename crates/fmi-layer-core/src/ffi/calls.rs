@@ -232,3 +232,21 @@ pub unsafe fn completed_integrator_step<I: Layer, B: From<bool>>(
         })
     }
 }
+
+/// A call that writes one value to the host's pointer `out` (named `what`
+/// in messages), traced with `args`.
+pub unsafe fn out_value<I: Layer, T>(
+    c: *mut c_void,
+    call: CallOf<I>,
+    args: fmt::Arguments<'_>,
+    out: *mut T,
+    what: &str,
+    f: impl FnOnce(&mut I, &mut T) -> CallResult<StatusOf<I>>,
+) -> StatusOf<I> {
+    unsafe {
+        with::<I>(c, call, args, |i| {
+            let out = out_ref(out, what)?;
+            f(i, out)
+        })
+    }
+}

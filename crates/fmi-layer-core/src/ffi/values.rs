@@ -110,3 +110,24 @@ pub unsafe fn partial_derivative<I: Layer>(
         })
     }
 }
+
+/// fmi2SetRealInputDerivatives: `orders` and `values` have one element per
+/// value reference.
+pub unsafe fn input_derivatives<I: Layer>(
+    c: *mut c_void,
+    call: CallOf<I>,
+    args: fmt::Arguments<'_>,
+    vr: (*const ValueReference, usize),
+    orders: *const i32,
+    values: *const f64,
+    f: impl FnOnce(&mut I, &[ValueReference], &[i32], &[f64]) -> ResultOf<I>,
+) -> StatusOf<I> {
+    unsafe {
+        with::<I>(c, call, args, |i| {
+            let vr = input(vr.0, vr.1, I::Std::VRS)?;
+            let orders = input(orders, vr.len(), I::Std::ORDERS)?;
+            let v = input(values, vr.len(), I::Std::VALUES)?;
+            f(i, vr, orders, v)
+        })
+    }
+}

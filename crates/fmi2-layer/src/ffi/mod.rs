@@ -31,10 +31,8 @@ use fmi_core::FmiModel;
 
 mod common;
 mod cosim;
-mod model_exchange;
 
 pub use common::*;
 pub use cosim::*;
-pub use model_exchange::*;
 
 fmi_layer_core::layer_ffi!(Instance, fmi2Status);

@@ -1,7 +1,6 @@
-//! Model Exchange, the C functions only FMI 3.0 has (the others are
+//! Model Exchange, the C function only FMI 3.0 has (the others are
 //! `fmi_layer_core::ffi`'s): fmi3UpdateDiscreteStates (common to both
-//! interfaces), fmi3CompletedIntegratorStep, the numbers of states and event
-//! indicators.
+//! interfaces).
 
 use super::*;
 use crate::instance::DiscreteUpdate;
@@ -43,31 +42,3 @@ pub unsafe extern "C" fn update_discrete_states<M: FmiModel>(
     }
 }
 
-pub unsafe extern "C" fn get_number_of_event_indicators<M: FmiModel>(
-    c: fmi3Instance,
-    n: *mut usize,
-) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::GetNumberOfEventIndicators, format_args!(""), |i| {
-            let n = out_ref(n, "nEventIndicators")?;
-            i.get_number_of_event_indicators(n)
-        })
-    }
-}
-
-pub unsafe extern "C" fn get_number_of_continuous_states<M: FmiModel>(
-    c: fmi3Instance,
-    n: *mut usize,
-) -> fmi3Status {
-    unsafe {
-        with::<M>(
-            c,
-            Call::GetNumberOfContinuousStates,
-            format_args!(""),
-            |i| {
-                let n = out_ref(n, "nContinuousStates")?;
-                i.get_number_of_continuous_states(n)
-            },
-        )
-    }
-}
