@@ -23,5 +23,5 @@ pub mod standard;
 
 pub use failure::{need_len, CallResult, Failure};
 pub use instance::{communication_tolerance, run, Core, Layer, Stepped};
-pub use logger::Logger;
+pub use logger::{DebugLogging, Logger};
 pub use standard::{FmuKind, Interface, Standard, Status};

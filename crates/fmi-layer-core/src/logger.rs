@@ -10,6 +10,33 @@ use fmi_core::log::{category_bits, LogCategory, ALL_BITS};
 use std::ffi::{c_void, CStr, CString};
 use std::fmt;
 
+/// How fmiXSetDebugLogging(`on`, names) changes the categories switched on
+/// (`logAll` names them all).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DebugLogging {
+    /// FMI 2.0: off switches everything off; on with no name switches
+    /// everything on; on with names switches on exactly those.
+    Replace,
+    /// FMI 3.0: `on` applies to the named categories (no name: to all), the
+    /// others stay as they were.
+    Switch,
+}
+
+impl DebugLogging {
+    /// The categories on after the call: `named` is the set of the names,
+    /// `None` when no name was given.
+    #[must_use]
+    pub fn apply(self, enabled: u8, on: bool, named: Option<u8>) -> u8 {
+        let bits = named.unwrap_or(ALL_BITS);
+        match (self, on) {
+            (Self::Replace, true) => bits,
+            (Self::Replace, false) => 0,
+            (Self::Switch, true) => enabled | bits,
+            (Self::Switch, false) => enabled & !bits,
+        }
+    }
+}
+
 /// The category of a message of `status` (an OK message: `logAll`).
 #[must_use]
 pub fn category_of<St: Status>(status: St) -> LogCategory {
@@ -86,7 +113,7 @@ impl<S: Standard> Logger<S> {
     /// category is on.
     pub fn report(&self, status: S::Status, message: &str) {
         let category = category_of(status);
-        if S::always_logged(status) || self.enabled(category) {
+        if S::ALWAYS_LOGGED.contains(&status) || self.enabled(category) {
             self.emit(status, category, message);
         }
     }
@@ -112,7 +139,7 @@ impl<S: Standard> Logger<S> {
     ) -> Result<(), String> {
         let bits = category_bits(categories)?;
         let named = (!categories.is_empty()).then_some(bits);
-        self.enabled = S::debug_logging(self.enabled, logging_on, named);
+        self.enabled = S::DEBUG_LOGGING.apply(self.enabled, logging_on, named);
         Ok(())
     }
 
@@ -133,5 +160,42 @@ impl<S: Standard> Logger<S> {
                 &text,
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bits(names: &[&CStr]) -> Option<u8> {
+        (!names.is_empty()).then(|| category_bits(names).unwrap())
+    }
+
+    #[test]
+    fn set_debug_logging_selects_exactly_the_named_categories() {
+        let r = DebugLogging::Replace;
+        let events = LogCategory::Events.bit();
+        assert_eq!(r.apply(0, true, bits(&[])), ALL_BITS);
+        assert_eq!(r.apply(ALL_BITS, true, bits(&[c"logEvents"])), events);
+        assert_eq!(r.apply(events, true, bits(&[c"logEvents", c"logAll"])), ALL_BITS);
+        assert_eq!(r.apply(ALL_BITS, false, bits(&[c"logEvents"])), 0);
+    }
+
+    #[test]
+    fn set_debug_logging_switches_exactly_the_named_categories() {
+        let s = DebugLogging::Switch;
+        let (events, fatal) = (LogCategory::Events.bit(), LogCategory::StatusFatal.bit());
+        assert_eq!(s.apply(0, true, bits(&[])), ALL_BITS);
+        assert_eq!(s.apply(ALL_BITS, false, bits(&[])), 0);
+        assert_eq!(s.apply(0, true, bits(&[c"logStatusFatal"])), fatal);
+        assert_eq!(s.apply(fatal, true, bits(&[c"logEvents"])), fatal | events);
+        assert_eq!(s.apply(fatal | events, false, bits(&[c"logStatusFatal"])), events);
+        assert_eq!(s.apply(events, true, bits(&[c"logAll"])), ALL_BITS);
+    }
+
+    #[test]
+    fn an_unknown_category_is_an_error_naming_it() {
+        let e = category_bits(&[c"logStatusError", c"bogus%s#1#"]).unwrap_err();
+        assert!(e.contains("bogus%s#1#"), "{e}");
     }
 }

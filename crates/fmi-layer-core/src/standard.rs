@@ -2,6 +2,7 @@
 //! concerned: a layer implements [`Standard`] once (a unit type) and the
 //! whole of [`crate::Core`] follows.
 
+use crate::logger::DebugLogging;
 use fmi_core::Phase;
 use serde::{de::DeserializeOwned, Serialize};
 use std::ffi::{c_void, CStr};
@@ -123,11 +124,10 @@ pub trait Standard: Sized + 'static {
     /// A saved state impossible for an instance of `kind`.
     fn foreign_state(kind: FmuKind, state: Self::State) -> bool;
 
-    /// Is a message of `status` sent whatever the categories switched on?
-    fn always_logged(status: Self::Status) -> bool;
-    /// The categories switched on after fmiXSetDebugLogging(`on`, names):
-    /// `named` is the set of the names, `None` when no name was given.
-    fn debug_logging(enabled: u8, on: bool, named: Option<u8>) -> u8;
+    /// The statuses whose messages are sent whatever the categories switched on.
+    const ALWAYS_LOGGED: &'static [Self::Status];
+    /// How fmiXSetDebugLogging changes the categories switched on.
+    const DEBUG_LOGGING: DebugLogging;
     /// A message as the host receives it (NUL-free and bounded, see
     /// `fmi_core::text::sanitize`, plus the standard's escapes).
     fn text(message: &str) -> String;

@@ -16,15 +16,15 @@
 //!   `logStatus*` (messages of that status), `logAll` (a trace of every call;
 //!   enabling `logAll` enables every category).
 //!
-//! The logger itself is `fmi_layer_core::Logger`; this module is the policy.
+//! The logger itself is `fmi_layer_core::Logger`; the policy above is the
+//! constants `ALWAYS_LOGGED` and `DEBUG_LOGGING` of `crate::standard`.
 
 use crate::standard::Fmi2;
-use crate::types::{fmi2CallbackFunctions, fmi2Status};
+use crate::types::fmi2CallbackFunctions;
 use std::ffi::CString;
 
 pub use fmi_core::log::{LogCategory, LOG_CATEGORIES};
 pub use fmi_core::text::{sanitize, MAX_MESSAGE_BYTES};
-use fmi_core::log::ALL_BITS;
 
 /// The logger of an FMI 2.0 instance.
 pub type Logger = fmi_layer_core::Logger<Fmi2>;
@@ -41,55 +41,18 @@ pub fn logger(callbacks: &fmi2CallbackFunctions, instance_name: CString, logging
     )
 }
 
-/// Warning, Error and Fatal always reach the logger.
-#[must_use]
-pub fn always_logged(status: fmi2Status) -> bool {
-    matches!(
-        status,
-        fmi2Status::fmi2Warning | fmi2Status::fmi2Error | fmi2Status::fmi2Fatal
-    )
-}
-
-/// fmi2SetDebugLogging: off switches everything off; on with no category
-/// switches everything on; on with categories switches on exactly those
-/// (`logAll`: all).
-#[must_use]
-pub fn debug_logging(_enabled: u8, on: bool, named: Option<u8>) -> u8 {
-    match (on, named) {
-        (false, _) => 0,
-        (true, None) => ALL_BITS,
-        (true, Some(bits)) => bits,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use fmi_core::log::ALL_BITS;
 
     #[test]
-    fn set_debug_logging_selects_exactly_the_named_categories() {
+    fn without_a_host_logger_nothing_is_enabled_but_the_bits_are_kept() {
         let mut l = Logger::new(None, std::ptr::null_mut(), c"x".to_owned(), false);
-        // Without a host logger nothing is ever enabled...
         l.set_debug_logging(true, &[]).unwrap();
         assert!(!l.enabled(LogCategory::Events));
-        // ...but the bits are kept as asked.
         assert_eq!(l.enabled_bits(), ALL_BITS);
-        l.set_debug_logging(true, &[c"logEvents"]).unwrap();
-        assert_eq!(l.enabled_bits(), LogCategory::Events.bit());
-        l.set_debug_logging(true, &[c"logEvents", c"logAll"])
-            .unwrap();
-        assert_eq!(l.enabled_bits(), ALL_BITS);
-        l.set_debug_logging(false, &[c"logEvents"]).unwrap();
-        assert_eq!(l.enabled_bits(), 0);
-        l.set_debug_logging(true, &[c"logEvents"]).unwrap();
-        let e = l
-            .set_debug_logging(true, &[c"logStatusError", c"bogus%s"])
-            .unwrap_err();
-        assert!(e.contains("bogus%s"), "{e}");
-        assert_eq!(
-            l.enabled_bits(),
-            LogCategory::Events.bit(),
-            "unchanged after an error"
-        );
+        assert!(l.set_debug_logging(true, &[c"bogus%s"]).is_err());
+        assert_eq!(l.enabled_bits(), ALL_BITS, "unchanged after an error");
     }
 }

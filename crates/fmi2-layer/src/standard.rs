@@ -6,7 +6,7 @@ use crate::logging;
 use crate::state::{allowed, Call, Interface, ModelState};
 use crate::types::{fmi2CallbackLogger, fmi2Status};
 use fmi_core::Phase;
-use fmi_layer_core::{FmuKind, Standard, Status};
+use fmi_layer_core::{DebugLogging, FmuKind, Standard, Status};
 use std::ffi::{c_void, CStr};
 
 impl Status for fmi2Status {
@@ -52,6 +52,9 @@ impl Standard for Fmi2 {
     const KIND_WORD: &'static str = "FMU type";
     const ME_ON_CS: &'static str =
         "not supported: Model Exchange (this instance is a Co-Simulation instance)";
+    /// The logging policy: see `crate::logging`.
+    const ALWAYS_LOGGED: &'static [fmi2Status] = &[fmi2Status::fmi2Warning, fmi2Status::fmi2Error, fmi2Status::fmi2Fatal];
+    const DEBUG_LOGGING: DebugLogging = DebugLogging::Replace;
     const DISCARD_ON_SET: bool = true;
 
     const INSTANTIATED: ModelState = ModelState::Instantiated;
@@ -110,14 +113,6 @@ impl Standard for Fmi2 {
                 matches!(state, ModelState::StepComplete | ModelState::StepFailed)
             }
         }
-    }
-
-    fn always_logged(status: fmi2Status) -> bool {
-        logging::always_logged(status)
-    }
-
-    fn debug_logging(enabled: u8, on: bool, named: Option<u8>) -> u8 {
-        logging::debug_logging(enabled, on, named)
     }
 
     fn text(message: &str) -> String {

@@ -16,14 +16,13 @@
 //!   of that status), `logAll` (a trace of every call; switching `logAll` on
 //!   switches every category on).
 //!
-//! The logger itself is `fmi_layer_core::Logger`; this module is the policy.
+//! The logger itself is `fmi_layer_core::Logger`; the policy above is the
+//! constants `ALWAYS_LOGGED` and `DEBUG_LOGGING` of `crate::standard`.
 
 use crate::standard::Fmi3;
-use crate::types::fmi3Status;
 
 pub use fmi_core::log::{LogCategory, LOG_CATEGORIES};
 pub use fmi_core::text::{sanitize, MAX_MESSAGE_BYTES};
-use fmi_core::log::ALL_BITS;
 
 /// The logger of an FMI 3.0 instance.
 pub type Logger = fmi_layer_core::Logger<Fmi3>;
@@ -34,60 +33,9 @@ pub fn escape(message: &str) -> String {
     sanitize(message).replace('#', "##")
 }
 
-/// Error and Fatal always reach the callback.
-#[must_use]
-pub fn always_logged(status: fmi3Status) -> bool {
-    matches!(status, fmi3Status::fmi3Error | fmi3Status::fmi3Fatal)
-}
-
-/// fmi3SetDebugLogging: with no category, `on` applies to all; with
-/// categories, to exactly those (`logAll`: all), the others as they were.
-#[must_use]
-pub fn debug_logging(enabled: u8, on: bool, named: Option<u8>) -> u8 {
-    let bits = named.unwrap_or(ALL_BITS);
-    if on {
-        enabled | bits
-    } else {
-        enabled & !bits
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn set_debug_logging_switches_exactly_the_named_categories() {
-        let mut l = Logger::new(None, std::ptr::null_mut(), c"x".to_owned(), false);
-        l.set_debug_logging(true, &[]).unwrap();
-        assert_eq!(l.enabled_bits(), ALL_BITS);
-        assert!(
-            !l.enabled(LogCategory::Events),
-            "no callback, nothing enabled"
-        );
-        l.set_debug_logging(false, &[]).unwrap();
-        assert_eq!(l.enabled_bits(), 0);
-        l.set_debug_logging(true, &[c"logStatusFatal"]).unwrap();
-        assert_eq!(l.enabled_bits(), LogCategory::StatusFatal.bit());
-        l.set_debug_logging(true, &[c"logEvents"]).unwrap();
-        assert_eq!(
-            l.enabled_bits(),
-            LogCategory::StatusFatal.bit() | LogCategory::Events.bit()
-        );
-        l.set_debug_logging(false, &[c"logStatusFatal"]).unwrap();
-        assert_eq!(l.enabled_bits(), LogCategory::Events.bit());
-        let e = l
-            .set_debug_logging(true, &[c"logStatusError", c"bogus#1#"])
-            .unwrap_err();
-        assert!(e.contains("bogus#1#"), "{e}");
-        assert_eq!(
-            l.enabled_bits(),
-            LogCategory::Events.bit(),
-            "unchanged after an error"
-        );
-        l.set_debug_logging(true, &[c"logAll"]).unwrap();
-        assert_eq!(l.enabled_bits(), ALL_BITS);
-    }
 
     #[test]
     fn hashes_are_escaped() {

@@ -6,7 +6,7 @@ use crate::logging;
 use crate::state::{allowed, Call, Interface, ModelState};
 use crate::types::{fmi3LogMessageCallback, fmi3Status};
 use fmi_core::Phase;
-use fmi_layer_core::{FmuKind, Standard, Status};
+use fmi_layer_core::{DebugLogging, FmuKind, Standard, Status};
 use std::ffi::{c_void, CStr};
 
 impl Status for fmi3Status {
@@ -52,6 +52,9 @@ impl Standard for Fmi3 {
     const TOKEN_OF: &'static str = "this FMU's";
     const KIND_WORD: &'static str = "interface";
     const ME_ON_CS: &'static str = "a Model Exchange function called on a Co-Simulation instance";
+    /// The logging policy: see `crate::logging`.
+    const ALWAYS_LOGGED: &'static [fmi3Status] = &[fmi3Status::fmi3Error, fmi3Status::fmi3Fatal];
+    const DEBUG_LOGGING: DebugLogging = DebugLogging::Switch;
     const DISCARD_ON_SET: bool = false;
 
     const INSTANTIATED: ModelState = ModelState::Instantiated;
@@ -104,14 +107,6 @@ impl Standard for Fmi3 {
             ),
             FmuKind::ModelExchange => state == ModelState::StepMode,
         }
-    }
-
-    fn always_logged(status: fmi3Status) -> bool {
-        logging::always_logged(status)
-    }
-
-    fn debug_logging(enabled: u8, on: bool, named: Option<u8>) -> u8 {
-        logging::debug_logging(enabled, on, named)
     }
 
     fn text(message: &str) -> String {

@@ -1,6 +1,6 @@
 //! The C side of every `fmi2*` function, generic over the model: reads the C
 //! arguments (NULL and alignment checks, slices), finds the instance, and calls
-//! the matching [`Instance`] method through [`Instance::run`]. The exported
+//! the matching [`Instance`] method through [`fmi_layer_core::run`]. The exported
 //! `#[no_mangle]` symbols (macro `export_fmi2!`) are one-line shims onto these
 //! and onto the C functions both standards share (`fmi_layer_core::ffi`),
 //! one file per concern as in the FMI 3.0 layer.

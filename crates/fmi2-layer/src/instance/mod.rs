@@ -3,7 +3,7 @@
 //! FMU states and Model Exchange written once for both standards) and the
 //! calls only FMI 2.0 has, one file per concern. Every FMI call is one method
 //! taking Rust slices (the C pointer handling is in `ffi`), run through
-//! [`Instance::run`], which checks the state-machine table, traces the call,
+//! [`fmi_layer_core::run`], which checks the state-machine table, traces the call,
 //! turns failures into logged statuses and a panic into fmi2Fatal.
 //!
 //! Status and state policy (what the README's "guarantees" rely on):
@@ -43,12 +43,11 @@ use fmi_core::{FmiModel, Severity, ValueReference};
 use fmi_layer_core::instance::{check_name, name_or_null};
 use fmi_layer_core::Core;
 use std::ffi::CStr;
-use std::fmt;
 
 pub use fmi_layer_core::{communication_tolerance, FmuKind};
 
 /// A failed call: its status (Discard, Error or Fatal) and the cause. The
-/// function name is prefixed by [`Instance::run`].
+/// function name is prefixed by [`fmi_layer_core::run`].
 pub type Failure = fmi_layer_core::Failure<fmi2Status>;
 
 /// The result of one call: `Ok(fmi2OK | fmi2Warning)` or a failure.
@@ -132,17 +131,5 @@ impl<M: FmiModel> Instance<M> {
     #[must_use]
     pub fn resource_location(&self) -> Option<&CStr> {
         self.core.resources()
-    }
-
-    /// Run one call (see `fmi_layer_core::run`): interface and state-machine
-    /// check, a `logAll` trace of the call (`args`), `f`, logging of a failure
-    /// or of a warning the model left, panic → fmi2Fatal.
-    pub fn run(
-        &mut self,
-        call: Call,
-        args: fmt::Arguments<'_>,
-        f: impl FnOnce(&mut Self) -> CallResult,
-    ) -> fmi2Status {
-        fmi_layer_core::run(self, call, args, f)
     }
 }

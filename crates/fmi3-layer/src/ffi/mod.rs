@@ -1,6 +1,6 @@
 //! The C side of every `fmi3*` function, generic over the model: reads the C
 //! arguments (NULL and alignment checks, slices), finds the instance, and calls
-//! the matching [`Instance`] method through [`Instance::run`]. The exported
+//! the matching [`Instance`] method through [`fmi_layer_core::run`]. The exported
 //! `#[no_mangle]` symbols (macro `export_fmi3!`) are one-line shims onto these.
 //!
 //! Rules, for every function:

@@ -42,7 +42,8 @@ impl<M: FmiModel> Instance<M> {
         // Phase 1: checks, and the whole step when there is no callback.
         let mut end = None;
         let mut with_updates = false;
-        let status = unsafe { &mut *this }.run(
+        let status = fmi_layer_core::run(
+            unsafe { &mut *this },
             Call::DoStep,
             format_args!("currentCommunicationPoint={t}, communicationStepSize={h}"),
             |i| {

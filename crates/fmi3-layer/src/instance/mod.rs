@@ -4,7 +4,7 @@
 //! Co-Simulation settings, and the calls only FMI 3.0 has, one file per
 //! concern (intermediate update among them). Every FMI call is one method
 //! taking Rust slices (the C pointer handling is in `ffi`), run through
-//! [`Instance::run`], which checks the state-machine table, traces the call,
+//! [`fmi_layer_core::run`], which checks the state-machine table, traces the call,
 //! turns failures into logged statuses and a panic into fmi3Fatal.
 //!
 //! Status and state policy (the FMI 2.0 layer's, which the README's
@@ -51,13 +51,12 @@ use fmi_core::{FmiModel, ModelError, Phase, Severity, ValueReference};
 use fmi_layer_core::instance::{check_name, name_or_null};
 use fmi_layer_core::Core;
 use std::ffi::CStr;
-use std::fmt;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 pub use fmi_layer_core::{communication_tolerance, FmuKind};
 
 /// A failed call: its status (Discard, Error or Fatal) and the cause. The
-/// function name is prefixed by [`Instance::run`].
+/// function name is prefixed by [`fmi_layer_core::run`].
 pub type Failure = fmi_layer_core::Failure<fmi3Status>;
 
 /// The result of one call: `Ok(fmi3OK | fmi3Warning)` or a failure.
@@ -196,17 +195,5 @@ impl<M: FmiModel> Instance<M> {
     #[must_use]
     pub fn resource_path(&self) -> Option<&CStr> {
         self.core.resources()
-    }
-
-    /// Run one call (see `fmi_layer_core::run`): interface and state-machine
-    /// check, a `logAll` trace of the call (`args`), `f`, logging of a failure
-    /// or of a warning the model left, panic -> fmi3Fatal.
-    pub fn run(
-        &mut self,
-        call: Call,
-        args: fmt::Arguments<'_>,
-        f: impl FnOnce(&mut Self) -> CallResult,
-    ) -> fmi3Status {
-        fmi_layer_core::run(self, call, args, f)
     }
 }
