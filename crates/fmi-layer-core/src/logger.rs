@@ -177,7 +177,10 @@ mod tests {
         let events = LogCategory::Events.bit();
         assert_eq!(r.apply(0, true, bits(&[])), ALL_BITS);
         assert_eq!(r.apply(ALL_BITS, true, bits(&[c"logEvents"])), events);
-        assert_eq!(r.apply(events, true, bits(&[c"logEvents", c"logAll"])), ALL_BITS);
+        assert_eq!(
+            r.apply(events, true, bits(&[c"logEvents", c"logAll"])),
+            ALL_BITS
+        );
         assert_eq!(r.apply(ALL_BITS, false, bits(&[c"logEvents"])), 0);
     }
 
@@ -189,7 +192,10 @@ mod tests {
         assert_eq!(s.apply(ALL_BITS, false, bits(&[])), 0);
         assert_eq!(s.apply(0, true, bits(&[c"logStatusFatal"])), fatal);
         assert_eq!(s.apply(fatal, true, bits(&[c"logEvents"])), fatal | events);
-        assert_eq!(s.apply(fatal | events, false, bits(&[c"logStatusFatal"])), events);
+        assert_eq!(
+            s.apply(fatal | events, false, bits(&[c"logStatusFatal"])),
+            events
+        );
         assert_eq!(s.apply(events, true, bits(&[c"logAll"])), ALL_BITS);
     }
 

@@ -409,4 +409,3 @@ impl<const FULL: bool> FmiModel for Decay<FULL> {
         Ok(())
     }
 }
-

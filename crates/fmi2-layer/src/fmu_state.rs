@@ -5,8 +5,8 @@
 
 use crate::standard::Fmi2;
 use crate::state::ModelState;
-use fmi_layer_core::Standard;
 pub use fmi_core::snapshot::{fnv1a64, FORMAT_VERSION};
+use fmi_layer_core::Standard;
 
 /// The magic bytes of a serialized FMI 2.0 FMU state of this layer.
 pub const MAGIC: [u8; 8] = *b"PVFMUST1";

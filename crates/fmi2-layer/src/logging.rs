@@ -32,7 +32,11 @@ pub type Logger = fmi_layer_core::Logger<Fmi2>;
 /// A logger for an instance from fmi2Instantiate's callbacks; `logging_on`
 /// (its loggingOn) switches every debug category on.
 #[must_use]
-pub fn logger(callbacks: &fmi2CallbackFunctions, instance_name: CString, logging_on: bool) -> Logger {
+pub fn logger(
+    callbacks: &fmi2CallbackFunctions,
+    instance_name: CString,
+    logging_on: bool,
+) -> Logger {
     Logger::new(
         callbacks.logger,
         callbacks.componentEnvironment,

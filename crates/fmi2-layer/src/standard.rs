@@ -45,15 +45,18 @@ impl Standard for Fmi2 {
     const LEN_NOTE: &'static str = "";
     const NX: &'static str = "nx";
     const NI: &'static str = "ni";
-    const NO_EVENT_INDICATORS: &'static str =
-        "0 event indicators (numberOfEventIndicators=\"0\")";
+    const NO_EVENT_INDICATORS: &'static str = "0 event indicators (numberOfEventIndicators=\"0\")";
     const TOKEN: &'static str = "fmuGUID";
     const TOKEN_OF: &'static str = "this FMU's GUID";
     const KIND_WORD: &'static str = "FMU type";
     const ME_ON_CS: &'static str =
         "not supported: Model Exchange (this instance is a Co-Simulation instance)";
     /// The logging policy: see `crate::logging`.
-    const ALWAYS_LOGGED: &'static [fmi2Status] = &[fmi2Status::fmi2Warning, fmi2Status::fmi2Error, fmi2Status::fmi2Fatal];
+    const ALWAYS_LOGGED: &'static [fmi2Status] = &[
+        fmi2Status::fmi2Warning,
+        fmi2Status::fmi2Error,
+        fmi2Status::fmi2Fatal,
+    ];
     const DEBUG_LOGGING: DebugLogging = DebugLogging::Replace;
     const DISCARD_ON_SET: bool = true;
 
@@ -102,7 +105,6 @@ impl Standard for Fmi2 {
         }
     }
 
-
     fn foreign_state(kind: FmuKind, state: ModelState) -> bool {
         match kind {
             FmuKind::CoSimulation => matches!(
@@ -130,6 +132,15 @@ impl Standard for Fmi2 {
         text: &CStr,
     ) {
         let (name, format) = (instance_name.as_ptr(), c"%s".as_ptr());
-        unsafe { callback(environment, name, status, category.as_ptr(), format, text.as_ptr()) }
+        unsafe {
+            callback(
+                environment,
+                name,
+                status,
+                category.as_ptr(),
+                format,
+                text.as_ptr(),
+            )
+        }
     }
 }

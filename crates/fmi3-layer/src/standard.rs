@@ -98,7 +98,6 @@ impl Standard for Fmi3 {
         }
     }
 
-
     fn foreign_state(kind: FmuKind, state: ModelState) -> bool {
         match kind {
             FmuKind::CoSimulation => matches!(

@@ -45,7 +45,11 @@ fn fmu_state_name<I: Layer>() -> &'static str {
     I::Std::FMU_STATE
 }
 
-pub unsafe fn get_fmu_state<I: Layer>(c: *mut c_void, call: CallOf<I>, state: *mut Handle) -> StatusOf<I> {
+pub unsafe fn get_fmu_state<I: Layer>(
+    c: *mut c_void,
+    call: CallOf<I>,
+    state: *mut Handle,
+) -> StatusOf<I> {
     unsafe {
         with::<I>(c, call, format_args!(""), |i| {
             let slot = out_ref(state, fmu_state_name::<I>())?;
@@ -54,7 +58,11 @@ pub unsafe fn get_fmu_state<I: Layer>(c: *mut c_void, call: CallOf<I>, state: *m
     }
 }
 
-pub unsafe fn set_fmu_state<I: Layer>(c: *mut c_void, call: CallOf<I>, state: Handle) -> StatusOf<I> {
+pub unsafe fn set_fmu_state<I: Layer>(
+    c: *mut c_void,
+    call: CallOf<I>,
+    state: Handle,
+) -> StatusOf<I> {
     let name = fmu_state_name::<I>();
     unsafe {
         with::<I>(c, call, format_args!("{name}={state:p}"), |i| {
@@ -64,7 +72,11 @@ pub unsafe fn set_fmu_state<I: Layer>(c: *mut c_void, call: CallOf<I>, state: Ha
 }
 
 /// A NULL `FMUstate*` frees nothing, like a NULL `*FMUstate`.
-pub unsafe fn free_fmu_state<I: Layer>(c: *mut c_void, call: CallOf<I>, state: *mut Handle) -> StatusOf<I> {
+pub unsafe fn free_fmu_state<I: Layer>(
+    c: *mut c_void,
+    call: CallOf<I>,
+    state: *mut Handle,
+) -> StatusOf<I> {
     unsafe {
         with::<I>(c, call, format_args!(""), |i| {
             if state.is_null() {
@@ -100,10 +112,15 @@ pub unsafe fn serialize_fmu_state<I: Layer>(
 ) -> StatusOf<I> {
     let name = fmu_state_name::<I>();
     unsafe {
-        with::<I>(c, call, format_args!("{name}={state:p}, size={size}"), |i| {
-            let out = output(serialized, size, "serializedState")?;
-            i.core().serialize_fmu_state(state, out)
-        })
+        with::<I>(
+            c,
+            call,
+            format_args!("{name}={state:p}, size={size}"),
+            |i| {
+                let out = output(serialized, size, "serializedState")?;
+                i.core().serialize_fmu_state(state, out)
+            },
+        )
     }
 }
 
@@ -124,7 +141,11 @@ pub unsafe fn deserialize_fmu_state<I: Layer>(
 }
 
 pub unsafe fn set_time<I: Layer>(c: *mut c_void, call: CallOf<I>, time: f64) -> StatusOf<I> {
-    unsafe { with::<I>(c, call, format_args!("time={time}"), |i| i.core_mut().set_time(time)) }
+    unsafe {
+        with::<I>(c, call, format_args!("time={time}"), |i| {
+            i.core_mut().set_time(time)
+        })
+    }
 }
 
 /// fmiXSetContinuousStates; `what` names the array in messages.

@@ -62,12 +62,20 @@ pub unsafe fn with<I: Layer>(
 }
 
 /// [`fmi_core::ffi::input`] with the layer's error.
-pub unsafe fn input<'a, T, St: Status>(p: *const T, n: usize, what: &str) -> CallResult<St, &'a [T]> {
+pub unsafe fn input<'a, T, St: Status>(
+    p: *const T,
+    n: usize,
+    what: &str,
+) -> CallResult<St, &'a [T]> {
     unsafe { fmi_core::ffi::input(p, n, what) }.map_err(Failure::error)
 }
 
 /// [`fmi_core::ffi::output`] with the layer's error.
-pub unsafe fn output<'a, T, St: Status>(p: *mut T, n: usize, what: &str) -> CallResult<St, &'a mut [T]> {
+pub unsafe fn output<'a, T, St: Status>(
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> CallResult<St, &'a mut [T]> {
     unsafe { fmi_core::ffi::output(p, n, what) }.map_err(Failure::error)
 }
 
@@ -143,12 +151,20 @@ macro_rules! layer_ffi {
         }
 
         #[allow(dead_code)]
-        unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> $crate::CallResult<$status, &'a [T]> {
+        unsafe fn input<'a, T>(
+            p: *const T,
+            n: usize,
+            what: &str,
+        ) -> $crate::CallResult<$status, &'a [T]> {
             unsafe { $crate::ffi::input(p, n, what) }
         }
 
         #[allow(dead_code)]
-        unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> $crate::CallResult<$status, &'a mut [T]> {
+        unsafe fn output<'a, T>(
+            p: *mut T,
+            n: usize,
+            what: &str,
+        ) -> $crate::CallResult<$status, &'a mut [T]> {
             unsafe { $crate::ffi::output(p, n, what) }
         }
 

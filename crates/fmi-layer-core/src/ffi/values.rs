@@ -59,7 +59,9 @@ pub unsafe fn set_strings<I: Layer>(
         with::<I>(c, call, args, |i| {
             let vr = input(vr.0, vr.1, I::Std::VRS)?;
             let strings = c_strings(values.0, values.1, I::Std::VALUES)?;
-            let texts = utf8(&strings, |k| I::Std::string_name(k, vr.get(k).copied().unwrap_or(0)))?;
+            let texts = utf8(&strings, |k| {
+                I::Std::string_name(k, vr.get(k).copied().unwrap_or(0))
+            })?;
             f(i, vr, &texts)
         })
     }

@@ -106,7 +106,11 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
 
     /// Validates everything (`fmi_core::snapshot::decode`, the saved state,
     /// the interface); stores like fmiXGetFMUstate.
-    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], slot: &mut Handle) -> CallResult<S::Status> {
+    pub fn deserialize_fmu_state(
+        &mut self,
+        bytes: &[u8],
+        slot: &mut Handle,
+    ) -> CallResult<S::Status> {
         let s = snapshot::decode::<S::State, M>(&S::STATE_MAGIC, bytes, S::check_saved_state)
             .map_err(Failure::error)?;
         let me = self.kind == FmuKind::ModelExchange;

@@ -8,7 +8,11 @@ use fmi_core::{check_experiment, FmiModel};
 use std::ffi::CStr;
 
 impl<S: Standard, M: FmiModel> Core<S, M> {
-    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&CStr]) -> CallResult<S::Status> {
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&CStr],
+    ) -> CallResult<S::Status> {
         self.log
             .set_debug_logging(logging_on, categories)
             .map_err(Failure::error)?;
@@ -29,7 +33,13 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
             .map_err(|e| Failure::error(e.message))?;
         self.atomically(|m| {
             m.setup_experiment(tolerance, start_time, stop_time)
-                .and_then(|()| if enter { m.enter_initialization() } else { Ok(()) })
+                .and_then(|()| {
+                    if enter {
+                        m.enter_initialization()
+                    } else {
+                        Ok(())
+                    }
+                })
                 .map_err(|e| Failure::model(e, false, format_args!("")))
         })?;
         self.stop_time = stop_time;

@@ -57,10 +57,8 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
         }
         match self.model.take_warning() {
             Some(w) => {
-                self.log.report(
-                    S::Status::WARNING,
-                    &format!("{}: {w}", S::call_name(call)),
-                );
+                self.log
+                    .report(S::Status::WARNING, &format!("{}: {w}", S::call_name(call)));
                 status.max(S::Status::WARNING)
             }
             None => status,

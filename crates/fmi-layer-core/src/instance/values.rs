@@ -22,7 +22,8 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
         let m = self.current_model();
         for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
             access(r).map_err(|f| Failure::error(format!("vr[{i}] = {r}: {}", f.message)))?;
-            *o = get(m, r).map_err(|e| Failure::model(e, false, format_args!("vr[{i}] = {r}: ")))?;
+            *o =
+                get(m, r).map_err(|e| Failure::model(e, false, format_args!("vr[{i}] = {r}: ")))?;
         }
         Ok(S::Status::OK)
     }

@@ -46,4 +46,3 @@ pub unsafe extern "C" fn instantiate<M: FmiModel>(
     }));
     made.unwrap_or(std::ptr::null_mut())
 }
-

@@ -33,7 +33,8 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vr: &[ValueReference], values: &[f64]) -> CallResult {
-        self.core.set_each(vr, values, M::set_real, M::precheck_reals)
+        self.core
+            .set_each(vr, values, M::set_real, M::precheck_reals)
     }
 
     pub fn set_integer(&mut self, vr: &[ValueReference], values: &[i32]) -> CallResult {

@@ -28,7 +28,10 @@ fn a_warning_the_model_leaves_is_logged_and_returned() {
         assert!(host.take().is_empty(), "no warning, no message");
         // A multi-value set (made on a copy of the model) warns the same.
         let vr = [VR_U, VR_U];
-        assert_eq!(fmi2SetReal(c, vr.as_ptr(), 2, [1.0, 200.0].as_ptr()), WARNING);
+        assert_eq!(
+            fmi2SetReal(c, vr.as_ptr(), 2, [1.0, 200.0].as_ptr()),
+            WARNING
+        );
         assert!(host.take()[0].message.contains("`u` = 200"));
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, 0), OK, "taken once, not again");
         fmi2FreeInstance(c);

@@ -65,10 +65,7 @@ pub unsafe extern "C" fn instantiate_co_simulation<M: FmiModel>(
                 let name =
                     c_str(instance_name).map_or_else(|| c"(NULL)".to_owned(), CStr::to_owned);
                 crate::logging::Logger::new(log_message, instance_environment, name, true)
-                    .report_always(&format!(
-                        "fmi3InstantiateCoSimulation: {}",
-                        f.message
-                    ));
+                    .report_always(&format!("fmi3InstantiateCoSimulation: {}", f.message));
                 return None;
             }
         };
@@ -106,12 +103,10 @@ pub unsafe extern "C" fn instantiate_scheduled_execution<M: FmiModel>(
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let name =
             unsafe { c_str(instance_name) }.map_or_else(|| c"(NULL)".to_owned(), CStr::to_owned);
-        crate::logging::Logger::new(log_message, instance_environment, name, true)
-            .report_always(
-                "fmi3InstantiateScheduledExecution: not supported: Scheduled Execution (this FMU \
+        crate::logging::Logger::new(log_message, instance_environment, name, true).report_always(
+            "fmi3InstantiateScheduledExecution: not supported: Scheduled Execution (this FMU \
                  implements Model Exchange and Co-Simulation)",
-            );
+        );
     }));
     std::ptr::null_mut()
 }
-

@@ -46,4 +46,3 @@ pub unsafe extern "C" fn do_step<M: FmiModel>(
     }));
     outcome.unwrap_or(fmi3Status::fmi3Fatal)
 }
-

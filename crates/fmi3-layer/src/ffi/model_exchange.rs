@@ -41,4 +41,3 @@ pub unsafe extern "C" fn update_discrete_states<M: FmiModel>(
         })
     }
 }
-

@@ -156,12 +156,19 @@ impl<M: FmiModel> Instance<M> {
         } else {
             Call::InstantiateModelExchange
         };
-        let log = Logger::new(log_message, environment, name_or_null(instance_name), logging_on);
+        let log = Logger::new(
+            log_message,
+            environment,
+            name_or_null(instance_name),
+            logging_on,
+        );
         let fail = |log: &Logger, msg: String| {
             log.report_always(&format!("{}: {msg}", call.name()));
             None
         };
-        if let Err(msg) = check_name(instance_name).and_then(|()| Core::<Fmi3, M>::check_token(token)) {
+        if let Err(msg) =
+            check_name(instance_name).and_then(|()| Core::<Fmi3, M>::check_token(token))
+        {
             return fail(&log, msg);
         }
         let (kind, cosim) = match cs {

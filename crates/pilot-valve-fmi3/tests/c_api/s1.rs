@@ -102,7 +102,10 @@ fn s1_reals_fmi2(h: f64, t_end: f64) -> Vec<Vec<f64>> {
             }
             assert_eq!(fmi2::fmi2DoStep(c, t, h, 1), ok);
             let mut x = vec![0.0; vrs.len()];
-            assert_eq!(fmi2::fmi2GetReal(c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()), ok);
+            assert_eq!(
+                fmi2::fmi2GetReal(c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()),
+                ok
+            );
             out.push(x);
         }
         fmi2::fmi2FreeInstance(c);
@@ -199,14 +202,20 @@ fn me_derivatives_fmi3(states: &[[f64; NX]]) -> Vec<Vec<f64>> {
     let a = api();
     let mut out = Vec::with_capacity(states.len());
     unsafe {
-        assert_eq!((a.fmi3EnterInitializationMode)(c, fmi3True, 1e-6, 0.0, fmi3False, 0.0), OK);
+        assert_eq!(
+            (a.fmi3EnterInitializationMode)(c, fmi3True, 1e-6, 0.0, fmi3False, 0.0),
+            OK
+        );
         exit_init(c);
         assert_eq!((a.fmi3EnterContinuousTimeMode)(c), OK);
         for (k, x) in states.iter().enumerate() {
             assert_eq!((a.fmi3SetTime)(c, k as f64 * 1e-3), OK);
             assert_eq!((a.fmi3SetContinuousStates)(c, x.as_ptr(), NX), OK);
             let mut dx = vec![0.0; NX];
-            assert_eq!((a.fmi3GetContinuousStateDerivatives)(c, dx.as_mut_ptr(), NX), OK);
+            assert_eq!(
+                (a.fmi3GetContinuousStateDerivatives)(c, dx.as_mut_ptr(), NX),
+                OK
+            );
             out.push(dx);
         }
         (a.fmi3FreeInstance)(c);
