@@ -1,21 +1,10 @@
-//! What the two dlopen hosts share (host.rs for FMI 2.0, host3.rs for FMI 3.0): a function of
-//! the loaded binary resolved by name, C strings turned into Rust ones, and the log the FMU's
-//! logger callback fills (its address is the instance's environment pointer).
+//! What the two dlopen hosts share (host.rs for FMI 2.0, host3.rs for FMI 3.0; the functions
+//! of the loaded binary are `fmi_host`'s): C strings turned into Rust ones, and the log the
+//! FMU's logger callback fills (its address is the instance's environment pointer).
 
 use super::Res;
-use libloading::Library;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;
-
-/// The function `name` of `lib` as the pointer type `T`.
-pub fn sym<T: Copy>(lib: &Library, name: &str) -> Res<T> {
-    // SAFETY: each caller gives T as the function pointer type its standard gives `name`.
-    unsafe {
-        lib.get::<T>(name.as_bytes())
-            .map(|s| *s)
-            .map_err(|e| format!("the FMU binary has no {name}: {e}"))
-    }
-}
 
 /// A NUL-terminated copy of `s` for the C API.
 pub fn c_string(s: &str) -> Res<CString> {

@@ -3,14 +3,15 @@
 //! intermediate update), so that the reference results of the FMI 3.0 edition come from the
 //! binary users get (reference3.rs).
 //!
-//! The function and callback types are `fmi3_layer::types`, pinned to the FMI 3.0.2 headers.
+//! The functions are `fmi_host::fmi3`'s (the one FMI 3.0 host), with the types of
+//! `fmi3_layer::types`, pinned to the FMI 3.0.2 headers.
 //! They return and pass `fmi3Status` as a Rust enum: sound for the binaries this tool packages,
 //! which are built on that layer and produce only its enumerators.
 
-use super::dl::{c_string, sym, text, Log};
+use super::dl::{c_string, text, Log};
 use super::Res;
 use fmi3_layer::types::*;
-use libloading::Library;
+use fmi_host::fmi3::Fmu;
 use std::path::Path;
 use std::ptr::null;
 
@@ -31,43 +32,23 @@ unsafe extern "C" fn logger(
     }
 }
 
-/// The FMI 3.0 functions this host calls, resolved once.
-struct Api {
-    enter_init: fmi3EnterInitializationModeTYPE,
-    exit_init: fmi3ExitInitializationModeTYPE,
-    get_f64: fmi3GetFloat64TYPE,
-    do_step: fmi3DoStepTYPE,
-    terminate: fmi3TerminateTYPE,
-    free: fmi3FreeInstanceTYPE,
-}
-
 /// One Co-Simulation instance of a loaded FMU binary. Dropping it terminates and frees the
 /// instance, then unloads the library.
 pub struct Instance {
-    api: Api,
+    fmu: Fmu,
     i: fmi3Instance,
     initialised: bool,
     log: Box<Log>,
-    _lib: Library,
 }
 
 impl Instance {
     /// Loads `binary` and instantiates it for Co-Simulation with `token` and the path of
     /// `resources` (absolute, with a trailing separator, as FMI 3.0 gives it; need not exist).
     pub fn new(binary: &Path, token: &str, resources: &Path, name: &str) -> Res<Instance> {
-        // SAFETY: loading a shared library runs its initialisers; the FMU binaries are ours.
-        let lib = unsafe { Library::new(binary) }
-            .map_err(|e| format!("cannot load {}: {e}", binary.display()))?;
-        let instantiate: fmi3InstantiateCoSimulationTYPE =
-            sym(&lib, "fmi3InstantiateCoSimulation")?;
-        let api = Api {
-            enter_init: sym(&lib, "fmi3EnterInitializationMode")?,
-            exit_init: sym(&lib, "fmi3ExitInitializationMode")?,
-            get_f64: sym(&lib, "fmi3GetFloat64")?,
-            do_step: sym(&lib, "fmi3DoStep")?,
-            terminate: sym(&lib, "fmi3Terminate")?,
-            free: sym(&lib, "fmi3FreeInstance")?,
-        };
+        // SAFETY: loading a shared library runs its initialisers; the FMU binaries are ours,
+        // built on the FMI 3.0 layer whose types `fmi_host::fmi3` uses.
+        let fmu = unsafe { Fmu::load(binary) }?;
+        let instantiate = fmu.api.fmi3InstantiateCoSimulation;
         let log = Box::<Log>::default();
         let path = format!("{}{}", resources.display(), std::path::MAIN_SEPARATOR);
         let (n, t, p) = (c_string(name)?, c_string(token)?, c_string(&path)?);
@@ -97,11 +78,10 @@ impl Instance {
             ));
         }
         Ok(Instance {
-            api,
+            fmu,
             i,
             initialised: false,
             log,
-            _lib: lib,
         })
     }
 
@@ -116,14 +96,14 @@ impl Instance {
     pub fn enter_init(&mut self, tolerance: Option<f64>, start: f64, stop: f64) -> Res<()> {
         let (tdef, tol) = tolerance.map_or((fmi3False, 0.0), |t| (fmi3True, t));
         // SAFETY: a live instance.
-        let s = unsafe { (self.api.enter_init)(self.i, tdef, tol, start, fmi3True, stop) };
+        let s = unsafe { (self.fmu.api.fmi3EnterInitializationMode)(self.i, tdef, tol, start, fmi3True, stop) };
         self.check("fmi3EnterInitializationMode", s)
     }
 
     /// fmi3ExitInitializationMode: into Step Mode (the FMU has no event mode).
     pub fn exit_init(&mut self) -> Res<()> {
         // SAFETY: a live instance.
-        let s = unsafe { (self.api.exit_init)(self.i) };
+        let s = unsafe { (self.fmu.api.fmi3ExitInitializationMode)(self.i) };
         self.check("fmi3ExitInitializationMode", s)?;
         self.initialised = true;
         Ok(())
@@ -139,7 +119,7 @@ impl Instance {
         }
         // SAFETY: both arrays hold vr.len() elements (scalar variables).
         let s = unsafe {
-            (self.api.get_f64)(self.i, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len())
+            (self.fmu.api.fmi3GetFloat64)(self.i, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len())
         };
         self.check("fmi3GetFloat64", s)
     }
@@ -151,7 +131,7 @@ impl Instance {
         let mut last = f64::NAN;
         // SAFETY: a live instance; the out-pointers are locals.
         let s = unsafe {
-            (self.api.do_step)(
+            (self.fmu.api.fmi3DoStep)(
                 self.i,
                 t,
                 h,
@@ -181,9 +161,9 @@ impl Drop for Instance {
         // SAFETY: the instance is live until fmi3FreeInstance; the library outlives it.
         unsafe {
             if self.initialised {
-                (self.api.terminate)(self.i);
+                (self.fmu.api.fmi3Terminate)(self.i);
             }
-            (self.api.free)(self.i);
+            (self.fmu.api.fmi3FreeInstance)(self.i);
         }
     }
 }
