@@ -43,23 +43,20 @@ fn dynamic_symbol_table_has_exactly_the_header_functions() {
 #[test]
 fn every_header_function_resolves_and_the_basics_work_through_dlopen() {
     unsafe {
-        let lib = libloading::Library::new(cdylib()).unwrap();
+        // Resolving the whole API (`fmi_host::fmi2`) finds every function by name.
+        let fmu = fmi_host::fmi2::Fmu::load(&cdylib()).unwrap();
+        let api = fmu.api;
         for name in FMI2_FUNCTION_NAMES {
             let sym = format!("{name}\0");
             assert!(
-                lib.get::<*const ()>(sym.as_bytes()).is_ok(),
+                fmu.library().get::<*const ()>(sym.as_bytes()).is_ok(),
                 "{name} not exported"
             );
         }
-        let platform = lib
-            .get::<fmi2GetTypesPlatformTYPE>(b"fmi2GetTypesPlatform\0")
-            .unwrap();
+        let platform = api.fmi2GetTypesPlatform;
         assert_eq!(CStr::from_ptr(platform()).to_str().unwrap(), "default");
-        let version = lib.get::<fmi2GetVersionTYPE>(b"fmi2GetVersion\0").unwrap();
-        assert_eq!(CStr::from_ptr(version()).to_str().unwrap(), "2.0");
-        let instantiate = lib
-            .get::<fmi2InstantiateTYPE>(b"fmi2Instantiate\0")
-            .unwrap();
+        assert_eq!(CStr::from_ptr((api.fmi2GetVersion)()).to_str().unwrap(), "2.0");
+        let instantiate = api.fmi2Instantiate;
         let c = instantiate(
             c"x".as_ptr(),
             fmi2Type::fmi2CoSimulation,
@@ -87,12 +84,8 @@ fn every_header_function_resolves_and_the_basics_work_through_dlopen() {
             0,
         );
         assert!(c.is_null(), "wrong GUID");
-        let do_step = lib.get::<fmi2DoStepTYPE>(b"fmi2DoStep\0").unwrap();
-        assert_eq!(do_step(null_mut(), 0.0, 1e-3, 0), fmi2Status::fmi2Error);
-        let free = lib
-            .get::<fmi2FreeInstanceTYPE>(b"fmi2FreeInstance\0")
-            .unwrap();
-        free(null_mut());
+        assert_eq!((api.fmi2DoStep)(null_mut(), 0.0, 1e-3, 0), fmi2Status::fmi2Error);
+        (api.fmi2FreeInstance)(null_mut());
     }
 }
 

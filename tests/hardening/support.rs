@@ -1,6 +1,6 @@
 //! What the hardening tests share: the valve's cdylib (as cargo built it,
 //! `target/<profile>/deps/libpilot_valve.so`) loaded with dlopen as an importer
-//! loads it, every fmi2 function resolved from it, a host with a real
+//! loads it, every fmi2 function resolved from it (`fmi_host::fmi2`), a host with a real
 //! variadic C logger (compiled with `cc` at test time) that records every
 //! message, a seeded splitmix64 PRNG and the S1 driver through the C API.
 
@@ -20,175 +20,16 @@ pub fn cdylib() -> PathBuf {
     fmi2_test_host::cdylib("pilot_valve")
 }
 
-macro_rules! api {
-    ($($f:ident),* $(,)?) => {
-        paste_free_api! { $($f),* }
-    };
-}
+/// Every fmi2 function of the cdylib (the one FMI 2.0 host, `fmi_host`).
+pub use fmi_host::fmi2::Api;
 
-macro_rules! paste_free_api {
-    ($($f:ident),*) => {
-        /// Every fmi2 function of the cdylib (plain fn pointers; the library
-        /// stays loaded for the life of the process).
-        #[derive(Clone, Copy)]
-        #[allow(dead_code)] // every symbol is resolved at load, not every one is called
-        pub struct Api { $(pub $f: fn_type!($f),)* }
-
-        impl Api {
-            fn load(lib: &'static libloading::Library) -> Self {
-                unsafe {
-                    Self { $($f: *lib
-                        .get::<fn_type!($f)>(concat!(stringify!($f), "\0").as_bytes())
-                        .unwrap_or_else(|e| panic!("{}: {e}", stringify!($f))),)* }
-                }
-            }
-        }
-    };
-}
-
-macro_rules! fn_type {
-    (fmi2Instantiate) => {
-        fmi2InstantiateTYPE
-    };
-    (fmi2FreeInstance) => {
-        fmi2FreeInstanceTYPE
-    };
-    (fmi2SetDebugLogging) => {
-        fmi2SetDebugLoggingTYPE
-    };
-    (fmi2SetupExperiment) => {
-        fmi2SetupExperimentTYPE
-    };
-    (fmi2EnterInitializationMode) => {
-        fmi2EnterInitializationModeTYPE
-    };
-    (fmi2ExitInitializationMode) => {
-        fmi2ExitInitializationModeTYPE
-    };
-    (fmi2Terminate) => {
-        fmi2TerminateTYPE
-    };
-    (fmi2Reset) => {
-        fmi2ResetTYPE
-    };
-    (fmi2GetReal) => {
-        fmi2GetRealTYPE
-    };
-    (fmi2GetInteger) => {
-        fmi2GetIntegerTYPE
-    };
-    (fmi2GetBoolean) => {
-        fmi2GetBooleanTYPE
-    };
-    (fmi2GetString) => {
-        fmi2GetStringTYPE
-    };
-    (fmi2SetReal) => {
-        fmi2SetRealTYPE
-    };
-    (fmi2SetInteger) => {
-        fmi2SetIntegerTYPE
-    };
-    (fmi2SetBoolean) => {
-        fmi2SetBooleanTYPE
-    };
-    (fmi2SetString) => {
-        fmi2SetStringTYPE
-    };
-    (fmi2GetFMUstate) => {
-        fmi2GetFMUstateTYPE
-    };
-    (fmi2SetFMUstate) => {
-        fmi2SetFMUstateTYPE
-    };
-    (fmi2FreeFMUstate) => {
-        fmi2FreeFMUstateTYPE
-    };
-    (fmi2SerializedFMUstateSize) => {
-        fmi2SerializedFMUstateSizeTYPE
-    };
-    (fmi2SerializeFMUstate) => {
-        fmi2SerializeFMUstateTYPE
-    };
-    (fmi2DeSerializeFMUstate) => {
-        fmi2DeSerializeFMUstateTYPE
-    };
-    (fmi2GetDirectionalDerivative) => {
-        fmi2GetDirectionalDerivativeTYPE
-    };
-    (fmi2SetRealInputDerivatives) => {
-        fmi2SetRealInputDerivativesTYPE
-    };
-    (fmi2GetRealOutputDerivatives) => {
-        fmi2GetRealOutputDerivativesTYPE
-    };
-    (fmi2DoStep) => {
-        fmi2DoStepTYPE
-    };
-    (fmi2CancelStep) => {
-        fmi2CancelStepTYPE
-    };
-    (fmi2GetStatus) => {
-        fmi2GetStatusTYPE
-    };
-    (fmi2GetRealStatus) => {
-        fmi2GetRealStatusTYPE
-    };
-    (fmi2GetIntegerStatus) => {
-        fmi2GetIntegerStatusTYPE
-    };
-    (fmi2GetBooleanStatus) => {
-        fmi2GetBooleanStatusTYPE
-    };
-    (fmi2GetStringStatus) => {
-        fmi2GetStringStatusTYPE
-    };
-}
-
-api!(
-    fmi2Instantiate,
-    fmi2FreeInstance,
-    fmi2SetDebugLogging,
-    fmi2SetupExperiment,
-    fmi2EnterInitializationMode,
-    fmi2ExitInitializationMode,
-    fmi2Terminate,
-    fmi2Reset,
-    fmi2GetReal,
-    fmi2GetInteger,
-    fmi2GetBoolean,
-    fmi2GetString,
-    fmi2SetReal,
-    fmi2SetInteger,
-    fmi2SetBoolean,
-    fmi2SetString,
-    fmi2GetFMUstate,
-    fmi2SetFMUstate,
-    fmi2FreeFMUstate,
-    fmi2SerializedFMUstateSize,
-    fmi2SerializeFMUstate,
-    fmi2DeSerializeFMUstate,
-    fmi2GetDirectionalDerivative,
-    fmi2SetRealInputDerivatives,
-    fmi2GetRealOutputDerivatives,
-    fmi2DoStep,
-    fmi2CancelStep,
-    fmi2GetStatus,
-    fmi2GetRealStatus,
-    fmi2GetIntegerStatus,
-    fmi2GetBooleanStatus,
-    fmi2GetStringStatus,
-);
-
-/// The cdylib's functions (loaded once per test process).
+/// The cdylib's functions (loaded once per test process; the library stays
+/// loaded, and reachable, for the life of the process).
 #[must_use]
 pub fn api() -> Api {
-    static LIB: OnceLock<(libloading::Library, PathBuf)> = OnceLock::new();
-    let (lib, _) = LIB.get_or_init(|| {
-        let p = cdylib();
-        (unsafe { libloading::Library::new(&p).unwrap() }, p)
-    });
-    Api::load(lib)
+    static FMU: OnceLock<fmi_host::fmi2::Fmu> = OnceLock::new();
+    FMU.get_or_init(|| unsafe { fmi_host::fmi2::Fmu::load(&cdylib()) }.unwrap())
+        .api
 }
 
 // -------------------------------------------------------------------- host

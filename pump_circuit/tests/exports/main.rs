@@ -16,26 +16,13 @@ fn cdylib() -> PathBuf {
 #[test]
 fn cdylib_exports_the_pump() {
     let path = cdylib();
-    let lib = unsafe { libloading::Library::new(&path) }
-        .unwrap_or_else(|e| panic!("cannot load {}: {e}", path.display()));
+    let fmu = unsafe { fmi_host::fmi2::Fmu::load(&path) }.unwrap();
+    let api = fmu.api;
     unsafe {
-        let inst = *lib
-            .get::<fmi2InstantiateTYPE>(b"fmi2Instantiate\0")
-            .unwrap();
-        let free = *lib
-            .get::<fmi2FreeInstanceTYPE>(b"fmi2FreeInstance\0")
-            .unwrap();
-        let setup = *lib
-            .get::<fmi2SetupExperimentTYPE>(b"fmi2SetupExperiment\0")
-            .unwrap();
-        let enter = *lib
-            .get::<fmi2EnterInitializationModeTYPE>(b"fmi2EnterInitializationMode\0")
-            .unwrap();
-        let exit = *lib
-            .get::<fmi2ExitInitializationModeTYPE>(b"fmi2ExitInitializationMode\0")
-            .unwrap();
-        let get_real = *lib.get::<fmi2GetRealTYPE>(b"fmi2GetReal\0").unwrap();
-        let do_step = *lib.get::<fmi2DoStepTYPE>(b"fmi2DoStep\0").unwrap();
+        let (inst, free) = (api.fmi2Instantiate, api.fmi2FreeInstance);
+        let (setup, enter) = (api.fmi2SetupExperiment, api.fmi2EnterInitializationMode);
+        let (exit, get_real) = (api.fmi2ExitInitializationMode, api.fmi2GetReal);
+        let do_step = api.fmi2DoStep;
         let cb = fmi2CallbackFunctions {
             logger: None,
             allocateMemory: None,
