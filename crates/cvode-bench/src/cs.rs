@@ -25,14 +25,14 @@ pub fn run(
     out.reserve(n + 1);
     let t0 = Timer::start();
     inst.check(
-        unsafe { (api.exit_init)(inst.c) },
+        unsafe { (api.fmi2ExitInitializationMode)(inst.c) },
         "fmi2ExitInitializationMode",
     )?;
     out.push(inst.pressures()?);
     for k in 0..n {
         let t = k as f64 * DT;
         inst.set_inputs(sc.inputs(t))?;
-        let st = unsafe { (api.do_step)(inst.c, t, DT, fmi2True) };
+        let st = unsafe { (api.fmi2DoStep)(inst.c, t, DT, fmi2True) };
         inst.check(st, "fmi2DoStep")?;
         out.push(inst.pressures()?);
     }

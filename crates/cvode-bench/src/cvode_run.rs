@@ -101,11 +101,11 @@ fn code(st: fmi2Status) -> c_int {
 /// fmi2SetTime + fmi2SetContinuousStates at `(t, y)`.
 unsafe fn set_point(u: &UserData, t: Real, y: N_Vector) -> c_int {
     let api = &*u.api;
-    let st = (api.set_time)(u.c, t);
+    let st = (api.fmi2SetTime)(u.c, t);
     if st != fmi2Status::fmi2OK {
         return code(st);
     }
-    code((api.set_states)(u.c, (u.data)(y), NX))
+    code((api.fmi2SetContinuousStates)(u.c, (u.data)(y), NX))
 }
 
 unsafe extern "C" fn rhs(t: Real, y: N_Vector, ydot: N_Vector, user: *mut c_void) -> c_int {
@@ -114,7 +114,7 @@ unsafe extern "C" fn rhs(t: Real, y: N_Vector, ydot: N_Vector, user: *mut c_void
     if r != 0 {
         return r;
     }
-    code(((*u.api).get_derivatives)(u.c, (u.data)(ydot), NX))
+    code(((&*u.api).fmi2GetDerivatives)(u.c, (u.data)(ydot), NX))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -137,7 +137,7 @@ unsafe extern "C" fn jacobian(
     let a = (u.matrix)(jac);
     for (j, vr) in STATE_VRS.iter().enumerate() {
         let col = a.add(j * NX);
-        let st = ((*u.api).directional)(u.c, DERIVATIVE_VRS.as_ptr(), NX, vr, 1, &1.0, col);
+        let st = ((&*u.api).fmi2GetDirectionalDerivative)(u.c, DERIVATIVE_VRS.as_ptr(), NX, vr, 1, &1.0, col);
         if st != fmi2Status::fmi2OK {
             return code(st);
         }
@@ -256,10 +256,10 @@ pub fn run(
         }
 
         let t0 = Timer::start();
-        inst.check((api.exit_init)(c), "fmi2ExitInitializationMode")?;
+        inst.check((api.fmi2ExitInitializationMode)(c), "fmi2ExitInitializationMode")?;
         inst.event_iteration()?;
-        inst.check((api.enter_ct)(c), "fmi2EnterContinuousTimeMode")?;
-        inst.check((api.get_states)(c, y, NX), "fmi2GetContinuousStates")?;
+        inst.check((api.fmi2EnterContinuousTimeMode)(c), "fmi2EnterContinuousTimeMode")?;
+        inst.check((api.fmi2GetContinuousStates)(c, y, NX), "fmi2GetContinuousStates")?;
         out.push(pressures());
 
         o.mem = (cv.CVodeCreate)(CV_BDF, o.ctx);
@@ -297,10 +297,10 @@ pub fn run(
             let (ta, tb) = (k as f64 * DT, (k + 1) as f64 * DT);
             let u = sc.inputs(ta);
             if u != u_prev {
-                inst.check((api.enter_event)(c), "fmi2EnterEventMode")?;
+                inst.check((api.fmi2EnterEventMode)(c), "fmi2EnterEventMode")?;
                 inst.set_inputs(u)?;
                 inst.event_iteration()?;
-                inst.check((api.enter_ct)(c), "fmi2EnterContinuousTimeMode")?;
+                inst.check((api.fmi2EnterContinuousTimeMode)(c), "fmi2EnterContinuousTimeMode")?;
                 if opts.restart {
                     add_stats(cv, mem, &mut stats);
                     stats.restarts += 1;
@@ -319,10 +319,10 @@ pub fn run(
                 ));
             }
             // The FMU at the accepted point, then the end of the step.
-            inst.check((api.set_time)(c, tb), "fmi2SetTime")?;
-            inst.check((api.set_states)(c, y, NX), "fmi2SetContinuousStates")?;
+            inst.check((api.fmi2SetTime)(c, tb), "fmi2SetTime")?;
+            inst.check((api.fmi2SetContinuousStates)(c, y, NX), "fmi2SetContinuousStates")?;
             let (mut event, mut terminate) = (fmi2False, fmi2False);
-            let st = (api.completed_step)(c, fmi2True, &mut event, &mut terminate);
+            let st = (api.fmi2CompletedIntegratorStep)(c, fmi2True, &mut event, &mut terminate);
             inst.check(st, "fmi2CompletedIntegratorStep")?;
             if event != fmi2False || terminate != fmi2False {
                 return Err("fmi2CompletedIntegratorStep asked for an event".into());

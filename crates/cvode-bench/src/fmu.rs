@@ -4,7 +4,6 @@
 use crate::scenario::Scenario;
 use fmi2_layer::types::*;
 use fmi2_test_host::Host;
-use libloading::Library;
 use std::path::Path;
 use valve::fmu::md;
 
@@ -13,61 +12,24 @@ pub const INPUTS: [fmi2ValueReference; 3] = [md::VR_av, md::VR_Qp, md::VR_Pt];
 /// The pressures scored: `[P, P1, P2]`.
 pub const PRESSURES: [fmi2ValueReference; 3] = [md::VR_P, md::VR_P1, md::VR_P2];
 
-/// The fmi2 functions this bench calls.
+/// The FMU's library and its fmi2 functions (`fmi_host::fmi2`, the one FMI 2.0 host).
 pub struct Fmi2 {
-    _lib: Library,
-    pub instantiate: fmi2InstantiateTYPE,
-    pub free: fmi2FreeInstanceTYPE,
-    pub setup: fmi2SetupExperimentTYPE,
-    pub enter_init: fmi2EnterInitializationModeTYPE,
-    pub exit_init: fmi2ExitInitializationModeTYPE,
-    pub set_real: fmi2SetRealTYPE,
-    pub get_real: fmi2GetRealTYPE,
-    pub do_step: fmi2DoStepTYPE,
-    pub enter_event: fmi2EnterEventModeTYPE,
-    pub new_discrete: fmi2NewDiscreteStatesTYPE,
-    pub enter_ct: fmi2EnterContinuousTimeModeTYPE,
-    pub completed_step: fmi2CompletedIntegratorStepTYPE,
-    pub set_time: fmi2SetTimeTYPE,
-    pub set_states: fmi2SetContinuousStatesTYPE,
-    pub get_states: fmi2GetContinuousStatesTYPE,
-    pub get_derivatives: fmi2GetDerivativesTYPE,
-    pub directional: fmi2GetDirectionalDerivativeTYPE,
+    fmu: fmi_host::fmi2::Fmu,
 }
 
 impl Fmi2 {
     pub fn load(path: &Path) -> Result<Self, String> {
-        let shown = path.display();
         // SAFETY: the valve's library; its exports have the fmi2 signatures of fmi2_layer.
-        unsafe {
-            let lib = Library::new(path).map_err(|e| format!("{shown}: {e}"))?;
-            macro_rules! sym {
-                ($n:literal) => {
-                    *lib.get(concat!($n, "\0").as_bytes())
-                        .map_err(|e| format!("{shown}: {}: {e}", $n))?
-                };
-            }
-            Ok(Fmi2 {
-                instantiate: sym!("fmi2Instantiate"),
-                free: sym!("fmi2FreeInstance"),
-                setup: sym!("fmi2SetupExperiment"),
-                enter_init: sym!("fmi2EnterInitializationMode"),
-                exit_init: sym!("fmi2ExitInitializationMode"),
-                set_real: sym!("fmi2SetReal"),
-                get_real: sym!("fmi2GetReal"),
-                do_step: sym!("fmi2DoStep"),
-                enter_event: sym!("fmi2EnterEventMode"),
-                new_discrete: sym!("fmi2NewDiscreteStates"),
-                enter_ct: sym!("fmi2EnterContinuousTimeMode"),
-                completed_step: sym!("fmi2CompletedIntegratorStep"),
-                set_time: sym!("fmi2SetTime"),
-                set_states: sym!("fmi2SetContinuousStates"),
-                get_states: sym!("fmi2GetContinuousStates"),
-                get_derivatives: sym!("fmi2GetDerivatives"),
-                directional: sym!("fmi2GetDirectionalDerivative"),
-                _lib: lib,
-            })
-        }
+        let fmu = unsafe { fmi_host::fmi2::Fmu::load(path) }
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(Self { fmu })
+    }
+}
+
+impl std::ops::Deref for Fmi2 {
+    type Target = fmi_host::fmi2::Api;
+    fn deref(&self) -> &Self::Target {
+        &self.fmu.api
     }
 }
 
@@ -88,22 +50,22 @@ impl<'a> Instance<'a> {
         tolerance: Option<f64>,
     ) -> Result<Self, String> {
         let host = Host::new();
-        let c = host.instantiate_with(api.instantiate, ty, md::GUID, "cvode_bench", false);
+        let c = host.instantiate_with(api.fmi2Instantiate, ty, md::GUID, "cvode_bench", false);
         if c.is_null() {
             return Err(format!("fmi2Instantiate failed: {:?}", host.take()));
         }
         let inst = Instance { api, c, host };
         if let Some(yo) = sc.yo {
             inst.check(
-                unsafe { (api.set_real)(c, &md::VR_yo, 1, &yo) },
+                unsafe { (api.fmi2SetReal)(c, &md::VR_yo, 1, &yo) },
                 "fmi2SetReal(yo)",
             )?;
         }
         let (defined, tol) = tolerance.map_or((fmi2False, 0.0), |t| (fmi2True, t));
-        let st = unsafe { (api.setup)(c, defined, tol, 0.0, fmi2True, sc.t_end) };
+        let st = unsafe { (api.fmi2SetupExperiment)(c, defined, tol, 0.0, fmi2True, sc.t_end) };
         inst.check(st, "fmi2SetupExperiment")?;
         inst.check(
-            unsafe { (api.enter_init)(c) },
+            unsafe { (api.fmi2EnterInitializationMode)(c) },
             "fmi2EnterInitializationMode",
         )?;
         inst.set_inputs(sc.inputs(0.0))?;
@@ -120,13 +82,13 @@ impl<'a> Instance<'a> {
     }
 
     pub fn set_inputs(&self, u: [f64; 3]) -> Result<(), String> {
-        let st = unsafe { (self.api.set_real)(self.c, INPUTS.as_ptr(), 3, u.as_ptr()) };
+        let st = unsafe { (self.api.fmi2SetReal)(self.c, INPUTS.as_ptr(), 3, u.as_ptr()) };
         self.check(st, "fmi2SetReal(inputs)")
     }
 
     pub fn pressures(&self) -> Result<[f64; 3], String> {
         let mut p = [0.0; 3];
-        let st = unsafe { (self.api.get_real)(self.c, PRESSURES.as_ptr(), 3, p.as_mut_ptr()) };
+        let st = unsafe { (self.api.fmi2GetReal)(self.c, PRESSURES.as_ptr(), 3, p.as_mut_ptr()) };
         self.check(st, "fmi2GetReal(P, P1, P2)")?;
         Ok(p)
     }
@@ -143,7 +105,7 @@ impl<'a> Instance<'a> {
                 nextEventTimeDefined: fmi2False,
                 nextEventTime: 0.0,
             };
-            let st = unsafe { (self.api.new_discrete)(self.c, &mut info) };
+            let st = unsafe { (self.api.fmi2NewDiscreteStates)(self.c, &mut info) };
             self.check(st, "fmi2NewDiscreteStates")?;
             if info.terminateSimulation != fmi2False {
                 return Err("the FMU asked to terminate".into());
@@ -160,6 +122,6 @@ impl<'a> Instance<'a> {
 
 impl Drop for Instance<'_> {
     fn drop(&mut self) {
-        unsafe { (self.api.free)(self.c) };
+        unsafe { (self.api.fmi2FreeInstance)(self.c) };
     }
 }
