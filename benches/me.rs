@@ -1,5 +1,5 @@
 //! Model Exchange costs through the C API of the release cdylib (loaded with
-//! libloading, as an importer does): one fmi2GetDerivatives, one full state
+//! dlopen by `fmi_host`, as an importer does): one fmi2GetDerivatives, one full state
 //! Jacobian A = d der(x)/dx by 7 fmi2GetDirectionalDerivative calls (one per
 //! state), and the same model functions called directly (the C layer's
 //! overhead). At the open steady valve (steady_init, DCV closed).
@@ -18,48 +18,14 @@ const NX: usize = model::N_STATES;
 const STATES: [u32; NX] = STATE_VRS;
 const DERS: [u32; NX] = DERIVATIVE_VRS;
 
-struct Api {
-    _lib: libloading::Library,
-    instantiate: fmi2InstantiateTYPE,
-    setup: fmi2SetupExperimentTYPE,
-    set_boolean: fmi2SetBooleanTYPE,
-    enter_init: fmi2EnterInitializationModeTYPE,
-    exit_init: fmi2ExitInitializationModeTYPE,
-    enter_ct: fmi2EnterContinuousTimeModeTYPE,
-    get_states: fmi2GetContinuousStatesTYPE,
-    set_states: fmi2SetContinuousStatesTYPE,
-    get_derivatives: fmi2GetDerivativesTYPE,
-    dd: fmi2GetDirectionalDerivativeTYPE,
-    free: fmi2FreeInstanceTYPE,
-}
-
-fn load() -> Api {
-    unsafe {
-        let lib = libloading::Library::new(fmi2_test_host::cdylib("pilot_valve")).unwrap();
-        macro_rules! sym {
-            ($n:literal) => {
-                *lib.get(concat!($n, "\0").as_bytes()).unwrap()
-            };
-        }
-        Api {
-            instantiate: sym!("fmi2Instantiate"),
-            setup: sym!("fmi2SetupExperiment"),
-            set_boolean: sym!("fmi2SetBoolean"),
-            enter_init: sym!("fmi2EnterInitializationMode"),
-            exit_init: sym!("fmi2ExitInitializationMode"),
-            enter_ct: sym!("fmi2EnterContinuousTimeMode"),
-            get_states: sym!("fmi2GetContinuousStates"),
-            set_states: sym!("fmi2SetContinuousStates"),
-            get_derivatives: sym!("fmi2GetDerivatives"),
-            dd: sym!("fmi2GetDirectionalDerivative"),
-            free: sym!("fmi2FreeInstance"),
-            _lib: lib,
-        }
-    }
+/// The cdylib and its fmi2 functions (`fmi_host::fmi2`, the one FMI 2.0 host).
+fn load() -> fmi_host::fmi2::Fmu {
+    unsafe { fmi_host::fmi2::Fmu::load(&fmi2_test_host::cdylib("pilot_valve")) }.unwrap()
 }
 
 fn bench(c: &mut Criterion) {
-    let api = load();
+    let fmu = load();
+    let api = fmu.api;
     let callbacks = fmi2CallbackFunctions {
         logger: None,
         allocateMemory: None,
@@ -71,7 +37,7 @@ fn bench(c: &mut Criterion) {
     let guid = CString::new(md::GUID).unwrap();
     let ok = fmi2Status::fmi2OK;
     let comp = unsafe {
-        (api.instantiate)(
+        (api.fmi2Instantiate)(
             name.as_ptr(),
             fmi2Type::fmi2ModelExchange,
             guid.as_ptr(),
@@ -84,29 +50,29 @@ fn bench(c: &mut Criterion) {
     assert!(!comp.is_null());
     let mut x = [0.0; NX];
     unsafe {
-        assert_eq!((api.setup)(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0), ok);
+        assert_eq!((api.fmi2SetupExperiment)(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0), ok);
         assert_eq!(
-            (api.set_boolean)(comp, &md::VR_steady_init, 1, &fmi2True),
+            (api.fmi2SetBoolean)(comp, &md::VR_steady_init, 1, &fmi2True),
             ok
         );
-        assert_eq!((api.enter_init)(comp), ok);
-        assert_eq!((api.exit_init)(comp), ok);
-        assert_eq!((api.enter_ct)(comp), ok);
-        assert_eq!((api.get_states)(comp, x.as_mut_ptr(), NX), ok);
+        assert_eq!((api.fmi2EnterInitializationMode)(comp), ok);
+        assert_eq!((api.fmi2ExitInitializationMode)(comp), ok);
+        assert_eq!((api.fmi2EnterContinuousTimeMode)(comp), ok);
+        assert_eq!((api.fmi2GetContinuousStates)(comp, x.as_mut_ptr(), NX), ok);
     }
     let mut dx = [0.0; NX];
     let mut a = [[0.0; NX]; NX];
     let mut g = c.benchmark_group("me");
     g.bench_function("C API: SetContinuousStates + GetDerivatives", |b| {
         b.iter(|| unsafe {
-            assert_eq!((api.set_states)(comp, x.as_ptr(), NX), ok);
-            assert_eq!((api.get_derivatives)(comp, dx.as_mut_ptr(), NX), ok);
+            assert_eq!((api.fmi2SetContinuousStates)(comp, x.as_ptr(), NX), ok);
+            assert_eq!((api.fmi2GetDerivatives)(comp, dx.as_mut_ptr(), NX), ok);
             black_box(dx[0])
         })
     });
     g.bench_function("C API: GetDerivatives alone", |b| {
         b.iter(|| unsafe {
-            assert_eq!((api.get_derivatives)(comp, dx.as_mut_ptr(), NX), ok);
+            assert_eq!((api.fmi2GetDerivatives)(comp, dx.as_mut_ptr(), NX), ok);
             black_box(dx[0])
         })
     });
@@ -114,7 +80,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             for (j, vr) in STATES.iter().enumerate() {
                 let st =
-                    unsafe { (api.dd)(comp, DERS.as_ptr(), NX, vr, 1, &1.0, a[j].as_mut_ptr()) };
+                    unsafe { (api.fmi2GetDirectionalDerivative)(comp, DERS.as_ptr(), NX, vr, 1, &1.0, a[j].as_mut_ptr()) };
                 assert_eq!(st, ok);
             }
             black_box(a[0][0])
@@ -131,7 +97,7 @@ fn bench(c: &mut Criterion) {
         |b| b.iter(|| black_box(model::jacobian(black_box(&p), black_box(&xs), &u))),
     );
     g.finish();
-    unsafe { (api.free)(comp) };
+    unsafe { (api.fmi2FreeInstance)(comp) };
 }
 
 criterion_group!(benches, bench);
