@@ -21,16 +21,6 @@ use valve::scenario::s1_inputs;
 
 const INPUTS: [u32; 3] = [md::VR_av, md::VR_Qp, md::VR_Pt];
 
-struct Fmi3 {
-    inst: fmi3InstantiateCoSimulationTYPE,
-    enter: fmi3EnterInitializationModeTYPE,
-    exit: fmi3ExitInitializationModeTYPE,
-    set: fmi3SetFloat64TYPE,
-    get: fmi3GetFloat64TYPE,
-    step: fmi3DoStepTYPE,
-    free: fmi3FreeInstanceTYPE,
-}
-
 /// The environment of the callback: the API and the instance, and a counter.
 struct Env {
     get: fmi3GetFloat64TYPE,
@@ -61,21 +51,22 @@ unsafe extern "C" fn update(
     *requested = fmi3False;
 }
 
-fn lib(name: &str) -> &'static libloading::Library {
+/// The release library `lib<name>.so` beside this example, loaded as the API `A`
+/// (`fmi_host`, one host per standard), for the life of the process.
+fn load<A: fmi_host::Api + 'static>(name: &str) -> &'static A {
     let path = std::env::current_exe().unwrap();
     let release = path.parent().unwrap().parent().unwrap();
     let file = release.join(format!("lib{name}.so"));
-    Box::leak(Box::new(unsafe {
-        libloading::Library::new(&file)
-            .unwrap_or_else(|e| panic!("{}: {e} (build it first)", file.display()))
-    }))
+    let fmu = unsafe { fmi_host::Fmu::<A>::load(&file) }
+        .unwrap_or_else(|e| panic!("{e} (build it first)"));
+    &Box::leak(Box::new(fmu)).api
 }
 
 /// One S1 run through FMI 3.0; `callback`: None, Some(false) passive, Some(true) reading P.
-fn run3(api: &Fmi3, h: f64, callback: Option<bool>) -> (f64, f64, u64) {
+fn run3(api: &fmi_host::fmi3::Api, h: f64, callback: Option<bool>) -> (f64, f64, u64) {
     let token = CString::new(md::GUID).unwrap();
     let mut env = Box::new(Env {
-        get: api.get,
+        get: api.fmi3GetFloat64,
         c: std::ptr::null_mut(),
         read: callback == Some(true),
         updates: 0,
@@ -83,7 +74,7 @@ fn run3(api: &Fmi3, h: f64, callback: Option<bool>) -> (f64, f64, u64) {
     });
     let required = [md::VR_P];
     unsafe {
-        let c = (api.inst)(
+        let c = (api.fmi3InstantiateCoSimulation)(
             c"bench".as_ptr(),
             token.as_ptr(),
             null(),
@@ -104,7 +95,7 @@ fn run3(api: &Fmi3, h: f64, callback: Option<bool>) -> (f64, f64, u64) {
         assert!(!c.is_null());
         env.c = c;
         assert_eq!(
-            (api.enter)(c, fmi3True, 1e-6, 0.0, fmi3True, 1.5),
+            (api.fmi3EnterInitializationMode)(c, fmi3True, 1e-6, 0.0, fmi3True, 1.5),
             fmi3Status::fmi3OK
         );
         let n = (1.5 / h).round() as usize;
@@ -113,40 +104,28 @@ fn run3(api: &Fmi3, h: f64, callback: Option<bool>) -> (f64, f64, u64) {
         for k in 0..n {
             let t = k as f64 * h;
             let u = s1_inputs(t);
-            (api.set)(c, INPUTS.as_ptr(), 3, [u.av, u.Qp, u.Pt].as_ptr(), 3);
+            (api.fmi3SetFloat64)(c, INPUTS.as_ptr(), 3, [u.av, u.Qp, u.Pt].as_ptr(), 3);
             if k == 0 {
-                (api.exit)(c);
+                (api.fmi3ExitInitializationMode)(c);
             }
             let (mut a, mut b, mut e, mut last) = (fmi3False, fmi3False, fmi3False, 0.0);
-            let s = (api.step)(c, t, h, fmi3True, &mut a, &mut b, &mut e, &mut last);
+            let s = (api.fmi3DoStep)(c, t, h, fmi3True, &mut a, &mut b, &mut e, &mut last);
             assert_eq!(s, fmi3Status::fmi3OK);
-            (api.get)(c, &md::VR_P, 1, &mut p, 1);
+            (api.fmi3GetFloat64)(c, &md::VR_P, 1, &mut p, 1);
         }
         let dt = t0.elapsed().as_secs_f64();
-        (api.free)(c);
+        (api.fmi3FreeInstance)(c);
         (dt, p, env.updates)
     }
 }
 
-fn run2(l: &libloading::Library, h: f64) -> (f64, f64) {
+fn run2(api: &fmi_host::fmi2::Api, h: f64) -> (f64, f64) {
     use fmi2_layer::types::*;
     unsafe {
-        let inst = *l.get::<fmi2InstantiateTYPE>(b"fmi2Instantiate\0").unwrap();
-        let setup = *l
-            .get::<fmi2SetupExperimentTYPE>(b"fmi2SetupExperiment\0")
-            .unwrap();
-        let enter = *l
-            .get::<fmi2EnterInitializationModeTYPE>(b"fmi2EnterInitializationMode\0")
-            .unwrap();
-        let exit = *l
-            .get::<fmi2ExitInitializationModeTYPE>(b"fmi2ExitInitializationMode\0")
-            .unwrap();
-        let set = *l.get::<fmi2SetRealTYPE>(b"fmi2SetReal\0").unwrap();
-        let get = *l.get::<fmi2GetRealTYPE>(b"fmi2GetReal\0").unwrap();
-        let step = *l.get::<fmi2DoStepTYPE>(b"fmi2DoStep\0").unwrap();
-        let free = *l
-            .get::<fmi2FreeInstanceTYPE>(b"fmi2FreeInstance\0")
-            .unwrap();
+        let (inst, setup) = (api.fmi2Instantiate, api.fmi2SetupExperiment);
+        let (enter, exit) = (api.fmi2EnterInitializationMode, api.fmi2ExitInitializationMode);
+        let (set, get) = (api.fmi2SetReal, api.fmi2GetReal);
+        let (step, free) = (api.fmi2DoStep, api.fmi2FreeInstance);
         let cb = fmi2CallbackFunctions {
             logger: None,
             allocateMemory: None,
@@ -198,19 +177,8 @@ fn best<T>(f: impl Fn() -> (f64, T)) -> (f64, T) {
 }
 
 fn main() {
-    let l3 = lib("pilot_valve_fmi3");
-    let api = unsafe {
-        Fmi3 {
-            inst: *l3.get(b"fmi3InstantiateCoSimulation\0").unwrap(),
-            enter: *l3.get(b"fmi3EnterInitializationMode\0").unwrap(),
-            exit: *l3.get(b"fmi3ExitInitializationMode\0").unwrap(),
-            set: *l3.get(b"fmi3SetFloat64\0").unwrap(),
-            get: *l3.get(b"fmi3GetFloat64\0").unwrap(),
-            step: *l3.get(b"fmi3DoStep\0").unwrap(),
-            free: *l3.get(b"fmi3FreeInstance\0").unwrap(),
-        }
-    };
-    let l2 = lib("pilot_valve");
+    let api = load::<fmi_host::fmi3::Api>("pilot_valve_fmi3");
+    let l2 = load::<fmi_host::fmi2::Api>("pilot_valve");
     for h in [1e-3_f64, 1e-5] {
         let n = (1.5 / h).round();
         let (t2, p2) = best(|| run2(l2, h));
@@ -227,7 +195,7 @@ fn main() {
             ("FMI 3.0, callback reading P        ", Some(true)),
         ] {
             let (t, (p, updates)) = best(|| {
-                let (t, p, u) = run3(&api, h, cb);
+                let (t, p, u) = run3(api, h, cb);
                 (t, (p, u))
             });
             println!("  {label}  {:8.2} ms {:6.3} us/step  P(1.5 s) = {:.6} bar  {updates} intermediate updates", t * 1e3, t / n * 1e6, p / 1e5);
