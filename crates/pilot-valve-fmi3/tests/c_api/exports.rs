@@ -6,7 +6,9 @@ use std::ffi::CStr;
 
 #[test]
 fn exports_every_fmi3_function_and_no_fmi2_one() {
-    let lib = unsafe { libloading::Library::new(cdylib()).unwrap() };
+    // The whole API (`fmi_host::fmi3`) resolves, and the header's list is its list.
+    let fmu = unsafe { fmi_host::fmi3::Fmu::load(&cdylib()) }.unwrap();
+    let lib = fmu.library();
     for name in FMI3_FUNCTION_NAMES {
         let sym = format!("{name}\0");
         assert!(
