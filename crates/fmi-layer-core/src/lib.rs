@@ -20,6 +20,7 @@ pub mod ffi;
 pub mod instance;
 pub mod logger;
 pub mod standard;
+mod states;
 
 pub use failure::{need_len, CallResult, Failure};
 pub use instance::{communication_tolerance, run, Core, Layer, Stepped};

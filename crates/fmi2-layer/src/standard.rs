@@ -76,12 +76,8 @@ impl Standard for Fmi2 {
         call.name()
     }
 
-    fn interface(call: Call) -> fmi_layer_core::Interface {
-        match call.interface() {
-            Interface::Common => fmi_layer_core::Interface::Common,
-            Interface::ModelExchange => fmi_layer_core::Interface::ModelExchange,
-            Interface::CoSimulation => fmi_layer_core::Interface::CoSimulation,
-        }
+    fn interface(call: Call) -> Interface {
+        call.interface()
     }
 
     fn allowed(call: Call, state: ModelState) -> bool {

@@ -6,122 +6,39 @@
 //! transitions of Model Exchange are made by `instance`; the legal
 //! sets of both interfaces are here.
 
-use serde::{Deserialize, Serialize};
-
-/// Where an instance is in the FMI 2.0 calling sequence.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum ModelState {
-    /// Before fmi2Instantiate / after fmi2FreeInstance (no instance exists;
-    /// only fmi2Instantiate is legal here).
-    StartAndEnd,
-    Instantiated,
-    InitializationMode,
-    /// Model Exchange only.
-    EventMode,
-    /// Model Exchange only.
-    ContinuousTimeMode,
-    /// Co-Simulation: ready for fmi2DoStep.
-    StepComplete,
-    /// Co-Simulation: an asynchronous fmi2DoStep returned fmi2Pending. Never
-    /// entered: our steps are synchronous.
-    StepInProgress,
-    /// Co-Simulation: fmi2DoStep returned fmi2Discard.
-    StepFailed,
-    /// Co-Simulation: fmi2CancelStep was called. Never entered (see above).
-    StepCanceled,
-    Terminated,
-    /// A call returned fmi2Error and the instance cannot continue (only the
-    /// functions of the standard's "error" column are legal).
-    Error,
-    /// A call returned fmi2Fatal (here: a panic was caught). Nothing is legal
-    /// but fmi2FreeInstance, which the layer always honours.
-    Fatal,
-}
-
-impl ModelState {
-    /// Every state, in the column order of the standard's tables.
-    pub const ALL: [ModelState; 12] = [
-        Self::StartAndEnd,
-        Self::Instantiated,
-        Self::InitializationMode,
-        Self::EventMode,
-        Self::ContinuousTimeMode,
-        Self::StepComplete,
-        Self::StepInProgress,
-        Self::StepFailed,
-        Self::StepCanceled,
-        Self::Terminated,
-        Self::Error,
-        Self::Fatal,
-    ];
-
-    /// The state's name, as used in "illegal call sequence" messages.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::StartAndEnd => "StartAndEnd",
-            Self::Instantiated => "Instantiated",
-            Self::InitializationMode => "InitializationMode",
-            Self::EventMode => "EventMode",
-            Self::ContinuousTimeMode => "ContinuousTimeMode",
-            Self::StepComplete => "StepComplete",
-            Self::StepInProgress => "StepInProgress",
-            Self::StepFailed => "StepFailed",
-            Self::StepCanceled => "StepCanceled",
-            Self::Terminated => "Terminated",
-            Self::Error => "Error",
-            Self::Fatal => "Fatal",
-        }
-    }
-
-    const fn bit(self) -> u16 {
-        1 << (self as u16)
-    }
-}
-
-impl std::fmt::Display for ModelState {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// A set of [`ModelState`]s (bit set).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct StateSet(u16);
-
-impl StateSet {
-    pub const EMPTY: Self = Self(0);
-
-    /// The set of the given states.
-    #[must_use]
-    pub const fn of(states: &[ModelState]) -> Self {
-        let mut bits = 0;
-        let mut i = 0;
-        while i < states.len() {
-            bits |= states[i].bit();
-            i += 1;
-        }
-        Self(bits)
-    }
-
-    #[must_use]
-    pub const fn contains(self, s: ModelState) -> bool {
-        self.0 & s.bit() != 0
-    }
-
-    #[must_use]
-    pub const fn union(self, other: Self) -> Self {
-        Self(self.0 | other.0)
+fmi_layer_core::calling_states! {
+    /// Where an instance is in the FMI 2.0 calling sequence.
+    pub enum ModelState {
+        /// Before fmi2Instantiate / after fmi2FreeInstance (no instance exists;
+        /// only fmi2Instantiate is legal here).
+        StartAndEnd,
+        Instantiated,
+        InitializationMode,
+        /// Model Exchange only.
+        EventMode,
+        /// Model Exchange only.
+        ContinuousTimeMode,
+        /// Co-Simulation: ready for fmi2DoStep.
+        StepComplete,
+        /// Co-Simulation: an asynchronous fmi2DoStep returned fmi2Pending. Never
+        /// entered: our steps are synchronous.
+        StepInProgress,
+        /// Co-Simulation: fmi2DoStep returned fmi2Discard.
+        StepFailed,
+        /// Co-Simulation: fmi2CancelStep was called. Never entered (see above).
+        StepCanceled,
+        Terminated,
+        /// A call returned fmi2Error and the instance cannot continue (only the
+        /// functions of the standard's "error" column are legal).
+        Error,
+        /// A call returned fmi2Fatal (here: a panic was caught). Nothing is legal
+        /// but fmi2FreeInstance, which the layer always honours.
+        Fatal,
     }
 }
 
 /// Which interface a function belongs to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Interface {
-    Common,
-    ModelExchange,
-    CoSimulation,
-}
+pub use fmi_layer_core::Interface;
 
 /// One variant per function of `fmi2Functions.h`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -74,15 +74,8 @@ impl Standard for Fmi3 {
         call.name()
     }
 
-    fn interface(call: Call) -> fmi_layer_core::Interface {
-        match call.interface() {
-            Interface::Common => fmi_layer_core::Interface::Common,
-            Interface::ModelExchange => fmi_layer_core::Interface::ModelExchange,
-            Interface::CoSimulation => fmi_layer_core::Interface::CoSimulation,
-            Interface::ScheduledExecution => fmi_layer_core::Interface::Unsupported(
-                "not supported: Scheduled Execution (this FMU implements Model Exchange and Co-Simulation)",
-            ),
-        }
+    fn interface(call: Call) -> Interface {
+        call.interface()
     }
 
     fn allowed(call: Call, state: ModelState) -> bool {

@@ -13,114 +13,43 @@
 //! Scheduled Execution is not implemented: its states are not here, and
 //! fmi3ActivateModelPartition is legal in none of them.
 
-use serde::{Deserialize, Serialize};
-
-/// Where an instance is in the FMI 3.0 calling sequence.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum ModelState {
-    /// Before fmi3Instantiate* / after fmi3FreeInstance.
-    StartAndEnd,
-    Instantiated,
-    /// Setting structural parameters before initialisation. Never entered by
-    /// this layer's models (no structural parameters).
-    ConfigurationMode,
-    InitializationMode,
-    /// Model Exchange after initialisation and at events. (Co-Simulation Event
-    /// Mode is not implemented by this layer: `eventModeUsed` is refused.)
-    EventMode,
-    /// Model Exchange only.
-    ContinuousTimeMode,
-    /// Co-Simulation: ready for fmi3DoStep.
-    StepMode,
-    /// Co-Simulation: inside fmi3DoStep, while the importer's
-    /// intermediate-update callback runs.
-    IntermediateUpdateMode,
-    /// Tunable structural parameters during a run. Never entered (see above).
-    ReconfigurationMode,
-    Terminated,
-    /// A call returned fmi3Fatal (here: a panic was caught). Nothing is legal
-    /// but fmi3FreeInstance, which the layer honours.
-    Fatal,
-}
-
-impl ModelState {
-    /// Every state.
-    pub const ALL: [ModelState; 11] = [
-        Self::StartAndEnd,
-        Self::Instantiated,
-        Self::ConfigurationMode,
-        Self::InitializationMode,
-        Self::EventMode,
-        Self::ContinuousTimeMode,
-        Self::StepMode,
-        Self::IntermediateUpdateMode,
-        Self::ReconfigurationMode,
-        Self::Terminated,
-        Self::Fatal,
-    ];
-
-    /// The state's name, as used in "illegal call sequence" messages.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::StartAndEnd => "StartAndEnd",
-            Self::Instantiated => "Instantiated",
-            Self::ConfigurationMode => "ConfigurationMode",
-            Self::InitializationMode => "InitializationMode",
-            Self::EventMode => "EventMode",
-            Self::ContinuousTimeMode => "ContinuousTimeMode",
-            Self::StepMode => "StepMode",
-            Self::IntermediateUpdateMode => "IntermediateUpdateMode",
-            Self::ReconfigurationMode => "ReconfigurationMode",
-            Self::Terminated => "Terminated",
-            Self::Fatal => "Fatal",
-        }
-    }
-
-    const fn bit(self) -> u16 {
-        1 << (self as u16)
+fmi_layer_core::calling_states! {
+    /// Where an instance is in the FMI 3.0 calling sequence.
+    pub enum ModelState {
+        /// Before fmi3Instantiate* / after fmi3FreeInstance.
+        StartAndEnd,
+        Instantiated,
+        /// Setting structural parameters before initialisation. Never entered by
+        /// this layer's models (no structural parameters).
+        ConfigurationMode,
+        InitializationMode,
+        /// Model Exchange after initialisation and at events. (Co-Simulation Event
+        /// Mode is not implemented by this layer: `eventModeUsed` is refused.)
+        EventMode,
+        /// Model Exchange only.
+        ContinuousTimeMode,
+        /// Co-Simulation: ready for fmi3DoStep.
+        StepMode,
+        /// Co-Simulation: inside fmi3DoStep, while the importer's
+        /// intermediate-update callback runs.
+        IntermediateUpdateMode,
+        /// Tunable structural parameters during a run. Never entered (see above).
+        ReconfigurationMode,
+        Terminated,
+        /// A call returned fmi3Fatal (here: a panic was caught). Nothing is legal
+        /// but fmi3FreeInstance, which the layer honours.
+        Fatal,
     }
 }
 
-impl std::fmt::Display for ModelState {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
+/// Which interface a function belongs to (Common: both of ours; Scheduled
+/// Execution is not implemented: its functions are refused, see [`SCHEDULED`]).
+pub use fmi_layer_core::Interface;
 
-/// A set of [`ModelState`]s (bit set).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct StateSet(u16);
-
-impl StateSet {
-    pub const EMPTY: Self = Self(0);
-
-    /// The set of the given states.
-    #[must_use]
-    pub const fn of(states: &[ModelState]) -> Self {
-        let mut bits = 0;
-        let mut i = 0;
-        while i < states.len() {
-            bits |= states[i].bit();
-            i += 1;
-        }
-        Self(bits)
-    }
-
-    #[must_use]
-    pub const fn contains(self, s: ModelState) -> bool {
-        self.0 & s.bit() != 0
-    }
-}
-
-/// Which interface a function belongs to (Common: both of ours).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Interface {
-    Common,
-    ModelExchange,
-    CoSimulation,
-    ScheduledExecution,
-}
+/// The refusal of every Scheduled Execution function.
+pub const SCHEDULED: Interface = Interface::Unsupported(
+    "not supported: Scheduled Execution (this FMU implements Model Exchange and Co-Simulation)",
+);
 
 macro_rules! calls {
     ($($v:ident),* $(,)?) => {
@@ -260,7 +189,7 @@ impl Call {
             | Call::GetOutputDerivatives
             | Call::DoStep => Interface::CoSimulation,
             Call::InstantiateScheduledExecution | Call::ActivateModelPartition => {
-                Interface::ScheduledExecution
+                SCHEDULED
             }
             _ => Interface::Common,
         }
