@@ -37,6 +37,9 @@ macro_rules! __fmi2_functions {
             use ::std::ffi::c_char;
 
             type M = $model;
+            type I = $crate::instance::Instance<M>;
+            use $crate::__core::ffi as shared;
+            use $crate::__core::Core;
 
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
                 ffi::get_types_platform()
@@ -47,7 +50,7 @@ macro_rules! __fmi2_functions {
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetDebugLogging(
                 c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String,
             ) -> fmi2Status {
-                unsafe { ffi::set_debug_logging::<M>(c, loggingOn, nCategories, categories) }
+                unsafe { shared::set_debug_logging::<I>(c, Call::SetDebugLogging, (loggingOn, loggingOn != fmi2False), nCategories, categories) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2Instantiate(
                 instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String,
@@ -59,146 +62,146 @@ macro_rules! __fmi2_functions {
                 }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { ffi::free_instance::<M>(c) }
+                unsafe { shared::free_instance::<I>(c, Call::FreeInstance) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetupExperiment(
                 c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real, startTime: fmi2Real,
                 stopTimeDefined: fmi2Boolean, stopTime: fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::setup_experiment::<M>(c, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime) }
+                unsafe { shared::experiment::<I>(c, Call::SetupExperiment, (toleranceDefined != fmi2False).then_some(tolerance), startTime, (stopTimeDefined != fmi2False).then_some(stopTime), |i, tol, start, stop| i.setup_experiment(tol, start, stop, false)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::enter_initialization_mode::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::EnterInitializationMode, |i| i.enter_initialization_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::exit_initialization_mode::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::ExitInitializationMode, |i| i.exit_initialization_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::terminate::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::Terminate, |i| i.terminate()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::reset::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::Reset, |i| i.reset()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetReal(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::get_real::<M>(c, vr, nvr, value) }
+                unsafe { shared::get_values::<I, _>(c, Call::GetReal, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.get_real(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetInteger(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer,
             ) -> fmi2Status {
-                unsafe { ffi::get_integer::<M>(c, vr, nvr, value) }
+                unsafe { shared::get_values::<I, _>(c, Call::GetInteger, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.get_integer(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetBoolean(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { ffi::get_boolean::<M>(c, vr, nvr, value) }
+                unsafe { shared::get_values::<I, _>(c, Call::GetBoolean, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.get_boolean(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetString(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String,
             ) -> fmi2Status {
-                unsafe { ffi::get_string::<M>(c, vr, nvr, value) }
+                unsafe { shared::get_values::<I, _>(c, Call::GetString, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.get_string(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetReal(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::set_real::<M>(c, vr, nvr, value) }
+                unsafe { shared::set_values::<I, _>(c, Call::SetReal, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.set_real(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetInteger(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer,
             ) -> fmi2Status {
-                unsafe { ffi::set_integer::<M>(c, vr, nvr, value) }
+                unsafe { shared::set_values::<I, _>(c, Call::SetInteger, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.set_integer(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetBoolean(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { ffi::set_boolean::<M>(c, vr, nvr, value) }
+                unsafe { shared::set_values::<I, _>(c, Call::SetBoolean, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.set_boolean(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetString(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String,
             ) -> fmi2Status {
-                unsafe { ffi::set_string::<M>(c, vr, nvr, value) }
+                unsafe { shared::set_strings::<I>(c, Call::SetString, format_args!("nvr={nvr}"), (vr, nvr), (value, nvr), |i, vr, v| i.set_string(vr, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { ffi::get_fmu_state::<M>(c, FMUstate) }
+                unsafe { shared::get_fmu_state::<I>(c, Call::GetFMUstate, FMUstate) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-                unsafe { ffi::set_fmu_state::<M>(c, FMUstate) }
+                unsafe { shared::set_fmu_state::<I>(c, Call::SetFMUstate, FMUstate) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { ffi::free_fmu_state::<M>(c, FMUstate) }
+                unsafe { shared::free_fmu_state::<I>(c, Call::FreeFMUstate, FMUstate) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
                 c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize,
             ) -> fmi2Status {
-                unsafe { ffi::serialized_fmu_state_size::<M>(c, FMUstate, size) }
+                unsafe { shared::serialized_fmu_state_size::<I>(c, Call::SerializedFMUstateSize, FMUstate, size) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize,
             ) -> fmi2Status {
-                unsafe { ffi::serialize_fmu_state::<M>(c, FMUstate, serializedState, size) }
+                unsafe { shared::serialize_fmu_state::<I>(c, Call::SerializeFMUstate, FMUstate, serializedState.cast(), size) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { ffi::deserialize_fmu_state::<M>(c, serializedState, size, FMUstate) }
+                unsafe { shared::deserialize_fmu_state::<I>(c, Call::DeSerializeFMUstate, serializedState.cast(), size, FMUstate) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: fmi2Component, vUnknown_ref: *const fmi2ValueReference, nUnknown: usize,
                 vKnown_ref: *const fmi2ValueReference, nKnown: usize, dvKnown: *const fmi2Real, dvUnknown: *mut fmi2Real,
             ) -> fmi2Status {
                 unsafe {
-                    ffi::get_directional_derivative::<M>(c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown)
+                    shared::partial_derivative::<I>(c, Call::GetDirectionalDerivative, format_args!("nUnknown={nUnknown}, nKnown={nKnown}"), (vUnknown_ref, nUnknown), (vKnown_ref, nKnown), (dvKnown, nKnown), (dvUnknown, nUnknown), |i, u, k, s, o| i.get_directional_derivative(u, k, s, o))
                 }
             }
 
             // Model Exchange
             $(#[$attr])* pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::enter_event_mode::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::EnterEventMode, |i| i.enter_event_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2NewDiscreteStates(
                 c: fmi2Component, eventInfo: *mut fmi2EventInfo,
             ) -> fmi2Status {
-                unsafe { ffi::new_discrete_states::<M>(c, eventInfo) }
+                unsafe { shared::out_value::<I, _>(c, Call::NewDiscreteStates, format_args!(""), eventInfo, "eventInfo", |i, info| i.new_discrete_states(info)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::enter_continuous_time_mode::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::EnterContinuousTimeMode, |i| i.enter_continuous_time_mode()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
                 c: fmi2Component, noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
                 enterEventMode: *mut fmi2Boolean, terminateSimulation: *mut fmi2Boolean,
             ) -> fmi2Status {
                 unsafe {
-                    ffi::completed_integrator_step::<M>(c, noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation)
+                    shared::completed_integrator_step::<I, _>(c, Call::CompletedIntegratorStep, enterEventMode, terminateSimulation)
                 }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-                unsafe { ffi::set_time::<M>(c, time) }
+                unsafe { shared::set_time::<I>(c, Call::SetTime, time) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2SetContinuousStates(
                 c: fmi2Component, x: *const fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::set_continuous_states::<M>(c, x, nx) }
+                unsafe { shared::set_continuous_states::<I>(c, Call::SetContinuousStates, x, nx, "x") }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetDerivatives(
                 c: fmi2Component, derivatives: *mut fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::get_derivatives::<M>(c, derivatives, nx) }
+                unsafe { shared::state_vector::<I>(c, Call::GetDerivatives, derivatives, nx, ("nx", "derivatives"), Core::get_derivatives) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetEventIndicators(
                 c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize,
             ) -> fmi2Status {
-                unsafe { ffi::get_event_indicators::<M>(c, eventIndicators, ni) }
+                unsafe { shared::state_vector::<I>(c, Call::GetEventIndicators, eventIndicators, ni, ("ni", "eventIndicators"), Core::get_event_indicators) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetContinuousStates(
                 c: fmi2Component, x: *mut fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::get_continuous_states::<M>(c, x, nx) }
+                unsafe { shared::state_vector::<I>(c, Call::GetContinuousStates, x, nx, ("nx", "x"), Core::get_continuous_states) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
                 c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize,
             ) -> fmi2Status {
-                unsafe { ffi::get_nominals_of_continuous_states::<M>(c, x_nominal, nx) }
+                unsafe { shared::state_vector::<I>(c, Call::GetNominalsOfContinuousStates, x_nominal, nx, ("nx", "x_nominal"), Core::get_nominals_of_continuous_states) }
             }
 
             // Co-Simulation
@@ -206,13 +209,13 @@ macro_rules! __fmi2_functions {
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
                 order: *const fmi2Integer, value: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::set_real_input_derivatives::<M>(c, vr, nvr, order, value) }
+                unsafe { shared::input_derivatives::<I>(c, Call::SetRealInputDerivatives, format_args!("nvr={nvr}"), (vr, nvr), order, value, |i, vr, k, v| i.set_real_input_derivatives(vr, k, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
                 order: *const fmi2Integer, value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::get_real_output_derivatives::<M>(c, vr, nvr, order, value) }
+                unsafe { shared::output_derivatives::<I>(c, Call::GetRealOutputDerivatives, format_args!("nvr={nvr}"), (vr, nvr), order, (value, nvr), |i, vr, k, v| i.get_real_output_derivatives(vr, k, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2DoStep(
                 c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real,
@@ -223,32 +226,32 @@ macro_rules! __fmi2_functions {
                 }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::cancel_step::<M>(c) }
+                unsafe { shared::simple::<I>(c, Call::CancelStep, |i| i.cancel_step()) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status,
             ) -> fmi2Status {
-                unsafe { ffi::get_status::<M>(c, s, value) }
+                unsafe { shared::out_value::<I, _>(c, Call::GetStatus, format_args!("s={}", s.0), value, "value", |i, v| i.get_status(s, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetRealStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { ffi::get_real_status::<M>(c, s, value) }
+                unsafe { shared::out_value::<I, _>(c, Call::GetRealStatus, format_args!("s={}", s.0), value, "value", |i, v| i.get_real_status(s, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetIntegerStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer,
             ) -> fmi2Status {
-                unsafe { ffi::get_integer_status::<M>(c, s, value) }
+                unsafe { shared::out_value::<I, _>(c, Call::GetIntegerStatus, format_args!("s={}", s.0), value, "value", |i, v| i.get_integer_status(s, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetBooleanStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { ffi::get_boolean_status::<M>(c, s, value) }
+                unsafe { shared::out_value::<I, _>(c, Call::GetBooleanStatus, format_args!("s={}", s.0), value, "value", |i, v| i.get_boolean_status(s, v)) }
             }
             $(#[$attr])* pub unsafe extern "C" fn fmi2GetStringStatus(
                 c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String,
             ) -> fmi2Status {
-                unsafe { ffi::get_string_status::<M>(c, s, value) }
+                unsafe { shared::out_value::<I, _>(c, Call::GetStringStatus, format_args!("s={}", s.0), value, "value", |i, v| i.get_string_status(s, v)) }
             }
 
             /// Compile-time pin: each function has its header typedef's type.

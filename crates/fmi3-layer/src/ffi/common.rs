@@ -1,33 +1,12 @@
-//! fmi3GetVersion, fmi3SetDebugLogging, instantiation and freeing, the
-//! initialization mode, fmi3EnterEventMode, fmi3Terminate, fmi3Reset.
+//! fmi3GetVersion, instantiation and freeing, fmi3EnterInitializationMode
+//! (the lifecycle calls both standards share are `fmi_layer_core::ffi`'s).
 
 use super::*;
 use crate::instance::CoSimulationArgs;
-use crate::logging::LogCategory;
-use crate::state::ModelState;
 
 #[must_use]
 pub fn get_version() -> *const c_char {
     fmi3Version.as_ptr()
-}
-
-pub unsafe extern "C" fn set_debug_logging<M: FmiModel>(
-    c: fmi3Instance,
-    logging_on: fmi3Boolean,
-    n_categories: usize,
-    categories: *const fmi3String,
-) -> fmi3Status {
-    unsafe {
-        with::<M>(
-            c,
-            Call::SetDebugLogging,
-            format_args!("loggingOn={}, nCategories={n_categories}", logging_on.0),
-            |i| {
-                let names = c_strings(categories, n_categories, "categories")?;
-                i.set_debug_logging(logging_on.is_true(), &names)
-            },
-        )
-    }
 }
 
 /// `NULL` instead of a panic, a bad argument or a refused instantiation.
@@ -86,10 +65,7 @@ pub unsafe extern "C" fn instantiate_co_simulation<M: FmiModel>(
                 let name =
                     c_str(instance_name).map_or_else(|| c"(NULL)".to_owned(), CStr::to_owned);
                 crate::logging::Logger::new(log_message, instance_environment, name, true)
-                    .report_instantiation_failure(&format!(
-                        "fmi3InstantiateCoSimulation: {}",
-                        f.message
-                    ));
+                    .report_always(&format!("fmi3InstantiateCoSimulation: {}", f.message));
                 return None;
             }
         };
@@ -127,81 +103,10 @@ pub unsafe extern "C" fn instantiate_scheduled_execution<M: FmiModel>(
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let name =
             unsafe { c_str(instance_name) }.map_or_else(|| c"(NULL)".to_owned(), CStr::to_owned);
-        crate::logging::Logger::new(log_message, instance_environment, name, true)
-            .report_instantiation_failure(
-                "fmi3InstantiateScheduledExecution: not supported: Scheduled Execution (this FMU \
+        crate::logging::Logger::new(log_message, instance_environment, name, true).report_always(
+            "fmi3InstantiateScheduledExecution: not supported: Scheduled Execution (this FMU \
                  implements Model Exchange and Co-Simulation)",
-            );
+        );
     }));
     std::ptr::null_mut()
-}
-
-/// Frees the instance and every FMU state it still owns, in any state (also
-/// Fatal), except from inside its own fmi3DoStep (an intermediate-update
-/// callback): that is refused with a message, the step still needs it. NULL
-/// or unrecognised pointers are ignored.
-pub unsafe extern "C" fn free_instance<M: FmiModel>(c: fmi3Instance) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        if let Some(inst) = unsafe { instance::<M>(c) } {
-            if inst.state() == ModelState::IntermediateUpdateMode {
-                inst.logger().report(
-                    fmi3Status::fmi3Error,
-                    "fmi3FreeInstance: illegal call sequence: fmi3FreeInstance in state \
-                     IntermediateUpdateMode (from inside fmi3DoStep); the instance is not freed",
-                );
-                return;
-            }
-            inst.logger()
-                .debug(LogCategory::All, format_args!("fmi3FreeInstance()"));
-            drop(unsafe { Box::from_raw(inst as *mut Instance<M>) });
-        }
-    }));
-}
-
-pub unsafe extern "C" fn enter_initialization_mode<M: FmiModel>(
-    c: fmi3Instance,
-    tolerance_defined: fmi3Boolean,
-    tolerance: fmi3Float64,
-    start_time: fmi3Float64,
-    stop_time_defined: fmi3Boolean,
-    stop_time: fmi3Float64,
-) -> fmi3Status {
-    let tol = tolerance_defined.is_true().then_some(tolerance);
-    let stop = stop_time_defined.is_true().then_some(stop_time);
-    unsafe {
-        with::<M>(
-            c,
-            Call::EnterInitializationMode,
-            format_args!(
-                "tolerance={}, startTime={start_time}, stopTime={}",
-                Defined(tol),
-                Defined(stop)
-            ),
-            |i| i.enter_initialization_mode(tol, start_time, stop),
-        )
-    }
-}
-
-pub unsafe extern "C" fn exit_initialization_mode<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::ExitInitializationMode, format_args!(""), |i| {
-            i.exit_initialization_mode()
-        })
-    }
-}
-
-pub unsafe extern "C" fn enter_event_mode<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::EnterEventMode, format_args!(""), |i| {
-            i.enter_event_mode()
-        })
-    }
-}
-
-pub unsafe extern "C" fn terminate<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe { with::<M>(c, Call::Terminate, format_args!(""), |i| i.terminate()) }
-}
-
-pub unsafe extern "C" fn reset<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe { with::<M>(c, Call::Reset, format_args!(""), |i| i.reset()) }
 }

@@ -1,6 +1,5 @@
 //! Co-Simulation: fmi3DoStep (see `instance::intermediate` for the
-//! re-entrant intermediate updates), fmi3EnterStepMode,
-//! fmi3GetOutputDerivatives.
+//! re-entrant intermediate updates), fmi3GetOutputDerivatives.
 
 use super::*;
 
@@ -20,7 +19,7 @@ pub unsafe extern "C" fn do_step<M: FmiModel>(
 ) -> fmi3Status {
     let (t, h) = (current_communication_point, communication_step_size);
     let outcome = catch_unwind(AssertUnwindSafe(|| {
-        let Some(p) = (unsafe { instance_ptr::<M>(c) }) else {
+        let Some(p) = (unsafe { instance_ptr::<Instance<M>>(c) }) else {
             return fmi3Status::fmi3Error;
         };
         let outputs = unsafe {
@@ -46,35 +45,4 @@ pub unsafe extern "C" fn do_step<M: FmiModel>(
         status
     }));
     outcome.unwrap_or(fmi3Status::fmi3Fatal)
-}
-
-pub unsafe extern "C" fn enter_step_mode<M: FmiModel>(c: fmi3Instance) -> fmi3Status {
-    unsafe {
-        with::<M>(c, Call::EnterStepMode, format_args!(""), |i| {
-            i.enter_step_mode()
-        })
-    }
-}
-
-pub unsafe extern "C" fn get_output_derivatives<M: FmiModel>(
-    c: fmi3Instance,
-    value_references: *const fmi3ValueReference,
-    n_value_references: usize,
-    orders: *const fmi3Int32,
-    values: *mut fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    unsafe {
-        with::<M>(
-            c,
-            Call::GetOutputDerivatives,
-            format_args!("nValueReferences={n_value_references}, nValues={n_values}"),
-            |i| {
-                let vr = input(value_references, n_value_references, "valueReferences")?;
-                let orders = input(orders, n_value_references, "orders")?;
-                let values = output(values, n_values, "values")?;
-                i.get_output_derivatives(vr, orders, values)
-            },
-        )
-    }
 }

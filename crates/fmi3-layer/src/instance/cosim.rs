@@ -1,5 +1,6 @@
 //! Co-Simulation: fmi3DoStep without intermediate updates (with them:
-//! `intermediate`), the checks both share, and fmi3GetOutputDerivatives.
+//! `intermediate`), what a failed step leaves, and fmi3GetOutputDerivatives
+//! (the checks of a step's arguments are `fmi_layer_core`'s).
 
 use super::*;
 
@@ -14,43 +15,6 @@ pub struct StepOutputs {
 }
 
 impl<M: FmiModel> Instance<M> {
-    /// fmi3DoStep's arguments against the FMU's time and stop time.
-    pub(super) fn check_step(&self, t: f64, h: f64) -> CallResult<()> {
-        let time = self.model.time();
-        if !t.is_finite() {
-            return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t} is not finite"
-            )));
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Failure::error(format!(
-                "communicationStepSize = {h} must be finite and > 0"
-            )));
-        }
-        let tol = communication_tolerance(time, h);
-        if (t - time).abs() > tol {
-            return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t:e} does not match the FMU's time {time:e} \
-                 (difference {:e} > tolerance {tol:e})",
-                t - time
-            )));
-        }
-        let end = t + h;
-        if end <= t {
-            return Err(Failure::error(format!(
-                "communicationStepSize = {h:e} is too small to advance time {t:e}"
-            )));
-        }
-        if let Some(stop) = self.stop_time {
-            if end > stop + communication_tolerance(stop, h) {
-                return Err(Failure::error(format!(
-                    "the step to t + h = {end:e} goes past stopTime = {stop:e}"
-                )));
-            }
-        }
-        Ok(())
-    }
-
     /// What the importer reads after a call that did not complete a step.
     pub(super) fn outputs_now(&self) -> StepOutputs {
         StepOutputs {
@@ -102,28 +66,21 @@ impl<M: FmiModel> Instance<M> {
         }
     }
 
-    /// `out[k]` = the `order[k]`-th derivative of output `vr[k]`.
+    /// Of the outputs accessible now, orders from 1.
     pub fn get_output_derivatives(
         &self,
         vr: &[ValueReference],
         order: &[i32],
         out: &mut [f64],
     ) -> CallResult {
-        need_len("orders", order.len(), vr.len())?;
-        need_len("values", out.len(), vr.len())?;
-        let m = self.current_model();
-        for (i, ((&r, &k), o)) in vr.iter().zip(order).zip(out.iter_mut()).enumerate() {
-            self.intermediate_get(r)
-                .map_err(|f| Failure::error(format!("vr[{i}] = {r}: {}", f.message)))?;
+        let allowed = |r, k| {
+            self.intermediate_get(r).map_err(|f| f.message)?;
             if k < 1 {
-                return Err(Failure::error(format!(
-                    "vr[{i}] = {r}: order {k} (orders start at 1)"
-                )));
+                return Err(format!("order {k} (orders start at 1)"));
             }
-            *o = m.output_derivative(r, k).map_err(|e| {
-                Failure::model(e, false, format_args!("vr[{i}] = {r}, order {k}: "))
-            })?;
-        }
-        Ok(fmi3Status::fmi3OK)
+            Ok(())
+        };
+        self.core
+            .output_derivatives(vr, order, out, allowed, M::output_derivative)
     }
 }

@@ -12,7 +12,7 @@
 //!   placeholder `M::new()` stays behind), so the model the step mutates is
 //!   not inside the instance the re-entrant calls reference.
 //! - At each internal step the model hands itself to the hook as `&mut M`;
-//!   the hook stores a raw pointer derived from it in the instance (`View`),
+//!   the hook stores a raw pointer derived from it in the instance (`fmi_layer_core::Stepped`),
 //!   switches to Intermediate Update Mode and calls the importer. Re-entrant
 //!   gets and sets go through that pointer (the state table admits nothing
 //!   else in that mode); the hook's `&mut M` is not used until the callback
@@ -24,6 +24,7 @@
 use super::*;
 use crate::logging::LogCategory;
 use fmi_core::StepControl;
+use fmi_layer_core::Stepped;
 
 impl<M: FmiModel> Instance<M> {
     /// fmi3DoStep; `outputs_ok` is `ffi`'s check of the output pointers.
@@ -41,7 +42,8 @@ impl<M: FmiModel> Instance<M> {
         // Phase 1: checks, and the whole step when there is no callback.
         let mut end = None;
         let mut with_updates = false;
-        let status = unsafe { &mut *this }.run(
+        let status = fmi_layer_core::run(
+            unsafe { &mut *this },
             Call::DoStep,
             format_args!("currentCommunicationPoint={t}, communicationStepSize={h}"),
             |i| {
@@ -64,7 +66,7 @@ impl<M: FmiModel> Instance<M> {
         let (callback, environment, can_return_early, set_requested, mut model) = {
             let inst = unsafe { &mut *this };
             let callback = inst.cs.intermediate_update.expect("checked in phase 1");
-            let model = std::mem::replace(&mut inst.model, M::new());
+            let model = std::mem::replace(&mut inst.core.model, M::new());
             (
                 callback,
                 inst.log.environment(),
@@ -88,7 +90,7 @@ impl<M: FmiModel> Instance<M> {
 
         // Phase 3: the model back in the instance, the outcome.
         let inst = unsafe { &mut *this };
-        inst.view = None;
+        inst.core.stepped = None;
         match stepped {
             Err(payload) => {
                 let status = inst.fatal(Call::DoStep, &*payload);
@@ -103,7 +105,8 @@ impl<M: FmiModel> Instance<M> {
                 inst.model = model;
                 inst.transition(ModelState::StepMode);
                 match inst.finish_step(result, before, t, h) {
-                    Ok(end) => (fmi3Status::fmi3OK, end),
+                    // A warning left by a set inside the callback waited for this.
+                    Ok(end) => (inst.warn_if_asked(Call::DoStep, fmi3Status::fmi3OK), end),
                     Err(f) => (inst.report(Call::DoStep, &f), inst.outputs_now()),
                 }
             }
@@ -127,7 +130,7 @@ impl<M: FmiModel> Instance<M> {
         let model: *mut M = m;
         {
             let inst = unsafe { &mut *this };
-            inst.view = Some(View {
+            inst.core.stepped = Some(Stepped {
                 model,
                 get_allowed: true,
                 set_requested,
@@ -151,7 +154,7 @@ impl<M: FmiModel> Instance<M> {
             );
         }
         let inst = unsafe { &mut *this };
-        inst.view = None;
+        inst.core.stepped = None;
         if inst.state == ModelState::Fatal {
             return StepControl::ReturnAt(time);
         }
