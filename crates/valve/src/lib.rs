@@ -11,9 +11,11 @@
 //! - [`datasheet`]: the valve's data sheet computed from the model (p-Q curves,
 //!   stability map, transients) and the search for a parameter set meeting its
 //!   targets.
+//! - [`calibrate`]: the valve fitted to a catalogue p-Q curve (`scenarios calibrate`).
 //! - [`fmu`]: the valve behind the generic FMI layers ([`fmu::Valve`]
 //!   implements `fmi_core::FmiModel`).
 
+pub mod calibrate;
 pub mod datasheet;
 pub mod fmu;
 pub mod model;

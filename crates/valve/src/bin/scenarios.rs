@@ -2,7 +2,9 @@
 //!
 //! Runs a docs/model.md section 9 scenario on the Rust library (no FMI) and prints its key
 //! figures in display units (bar, mm, ms); `scenarios datasheet --csv-dir D` computes
-//! the valve's data sheet (`valve::datasheet`) and writes it as CSV files.
+//! the valve's data sheet (`valve::datasheet`) and writes it as CSV files;
+//! `scenarios calibrate --curve FILE.csv --out DIR [--free NAME,...]` fits the valve to a
+//! catalogue curve (`valve::calibrate`).
 
 use std::process::ExitCode;
 use valve::model::{ParamValues, Params};
@@ -14,6 +16,12 @@ const USAGE: &str = "usage: scenarios s1|s2|s3 [--csv FILE] [--dt SECONDS] [--rt
   s3  S1 with steps instead of ramps
   datasheet [--csv-dir DIR]  the data sheet: p-Q curves, stability map, transients (CSV files into DIR)
   search-defaults [--samples N] [--seed S]  search a parameter set meeting the data-sheet targets
+  calibrate --curve FILE.csv --out DIR [--free NAME,...]  fit the valve to a catalogue p-Q curve
+                CSV columns Q_lpm (L/min), p_bar (bar), optional setting_bar (bar), branch (rising|falling);
+                writes DIR/fit.json and DIR/fit.ssv (fit_<setting>bar.ssv per setting where several);
+                --free: the parameters to fit (default xoo,Ds; p_set too where the curve has no
+                setting_bar); --set gives the starting valve. Exit status 0: a clean fit; 2: written but
+                flagged (the curve not reproduced, a chattering valve, main stage first, ...); 1: error
   --hold        hold inputs over each communication step instead of ramping them
   --set yo=3e-3 override a docs/model.md parameter (SI units; repeatable)";
 
@@ -27,6 +35,9 @@ struct Args {
     rtol: f64,
     hold: bool,
     values: ParamValues,
+    curve: Option<String>,
+    out: Option<String>,
+    free: Vec<String>,
 }
 
 fn parse() -> Result<Args, String> {
@@ -45,6 +56,9 @@ fn parse() -> Result<Args, String> {
         rtol: 1e-6,
         hold: false,
         values: ParamValues::default(),
+        curve: None,
+        out: None,
+        free: Vec::new(),
     };
     let num = |s: Option<String>, what: &str| -> Result<f64, String> {
         let s = s.ok_or(format!("{what} needs a value"))?;
@@ -59,6 +73,16 @@ fn parse() -> Result<Args, String> {
             "--dt" => a.dt = Some(num(it.next(), "--dt")?),
             "--rtol" => a.rtol = num(it.next(), "--rtol")?,
             "--hold" => a.hold = true,
+            "--curve" => a.curve = Some(it.next().ok_or("--curve needs a CSV file")?),
+            "--out" => a.out = Some(it.next().ok_or("--out needs a directory")?),
+            "--free" => {
+                let list = it.next().ok_or("--free needs NAME,NAME,...")?;
+                a.free = list
+                    .split(',')
+                    .map(|s| s.trim().to_string())
+                    .filter(|s| !s.is_empty())
+                    .collect();
+            }
             "--set" => {
                 let kv = it.next().ok_or("--set needs NAME=VALUE")?;
                 let (k, v) = kv
@@ -72,6 +96,22 @@ fn parse() -> Result<Args, String> {
         }
     }
     Ok(a)
+}
+
+/// The `calibrate` command: fits, writes the files, prints the summary; `Ok(true)`
+/// where the fit is flagged.
+fn calibrate(a: &Args) -> Result<bool, String> {
+    let curve = a.curve.as_deref().ok_or("calibrate needs --curve FILE.csv")?;
+    let out = a.out.as_deref().ok_or("calibrate needs --out DIR")?;
+    let curve = valve::calibrate::Curve::read(std::path::Path::new(curve)).map_err(|e| e.to_string())?;
+    Params::new(a.values).map_err(|e| format!("the starting valve (--set): {e}"))?;
+    let fit = valve::calibrate::calibrate(&a.values, curve, &a.free, &mut |line| eprintln!("{line}"))?;
+    let files = fit.write(std::path::Path::new(out))?;
+    print!("{}", fit.summary());
+    for f in files {
+        println!("wrote {}", f.display());
+    }
+    Ok(fit.flagged())
 }
 
 fn run(a: &Args) -> Result<(), String> {
@@ -172,6 +212,23 @@ fn main() -> ExitCode {
     #[cfg(unix)]
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+    if std::env::args().nth(1).as_deref() == Some("calibrate") {
+        return match parse().and_then(|a| calibrate(&a)) {
+            Ok(false) => ExitCode::SUCCESS,
+            Ok(true) => {
+                eprintln!("scenarios calibrate: the fit is flagged (see the lines marked !!!)");
+                ExitCode::from(2)
+            }
+            Err(e) if e.is_empty() => {
+                println!("{USAGE}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("scenarios calibrate: {e}");
+                ExitCode::FAILURE
+            }
+        };
     }
     match parse().and_then(|a| run(&a)) {
         Ok(()) => ExitCode::SUCCESS,
