@@ -128,6 +128,9 @@ impl Problem {
             }
             seen.push(n.clone());
         }
+        for n in &names {
+            space::bound(n)?;
+        }
         let m = curve.points.len();
         if names.len() > m {
             let held: Vec<String> = names.split_off(m);

@@ -9,6 +9,7 @@ use super::curve::Curve;
 use crate::datasheet::characteristic::{characteristic, Characteristic};
 use crate::datasheet::dynamics::{transient, Scenario, Transient};
 use crate::datasheet::search::Rng;
+use crate::datasheet::set_pressure;
 use crate::datasheet::stability::{row, StabilityPoint};
 use crate::datasheet::targets::{self, RANGES, ZETA_MIN};
 use crate::datasheet::{Branch, BAR, LPM};
@@ -52,6 +53,9 @@ impl SettingSheet {
 /// Everything the command reports.
 #[derive(Clone, Debug)]
 pub struct Fit {
+    /// The settings the curve states [Pa] (`None`: not stated); the problem's are
+    /// the same unless a stated one cannot be set (then the nearest reachable).
+    pub stated_settings: Vec<Option<f64>>,
     pub problem: Problem,
     pub optimum: Optimum,
     pub identified: Vec<Identified>,
@@ -93,7 +97,48 @@ pub fn calibrate(
     log: &mut dyn FnMut(&str),
 ) -> Result<Fit, String> {
     let t0 = std::time::Instant::now();
-    let pb = Problem::new(base, curve, free)?;
+    let stated = curve.settings.clone();
+    let pb = Problem::new(base, curve.clone(), free)?;
+    let err = match fit_problem(pb, log, t0) {
+        Ok(f) => return Ok(f),
+        Err(e) => e,
+    };
+    // A stated setting the valve cannot be set to: the best fit at the nearest
+    // setting it reaches (1 % inside its range), flagged.
+    let mut near = curve;
+    let mut moved = Vec::new();
+    for s in near.settings.iter_mut() {
+        let Some(ps) = *s else { continue };
+        if let Err(se) = set_pressure::solve_for(base, ps, base.Q_set) {
+            let to = match se.range {
+                (Some(lo), _) if ps < lo => lo * 1.01,
+                (_, Some(hi)) if ps > hi => hi * 0.99,
+                _ => continue,
+            };
+            moved.push(format!(
+                "THE SETTING {:.2} bar CANNOT BE SET: {se}; the fit below is the best at the nearest setting the valve reaches, {:.2} bar",
+                ps / BAR,
+                to / BAR
+            ));
+            *s = Some(to);
+        }
+    }
+    if moved.is_empty() {
+        return Err(err);
+    }
+    for m in &moved {
+        log(m);
+    }
+    let pb = Problem::new(base, near, free)?;
+    let mut f = fit_problem(pb, log, t0).map_err(|e| format!("{err}; and at the nearest reachable setting: {e}"))?;
+    f.stated_settings = stated;
+    for m in moved.into_iter().rev() {
+        f.flags.insert(0, m);
+    }
+    Ok(f)
+}
+
+fn fit_problem(pb: Problem, log: &mut dyn FnMut(&str), t0: std::time::Instant) -> Result<Fit, String> {
     for n in &pb.notes {
         log(&format!("note: {n}"));
     }
@@ -199,6 +244,7 @@ pub fn calibrate(
         .and_then(|p| transient(&p, Scenario::S1, 1e-3, 0.9));
     let ok = reproduced(&pb.curve, &optimum.residuals);
     let mut fit = Fit {
+        stated_settings: pb.curve.settings.clone(),
         problem: pb,
         optimum,
         identified,
@@ -380,7 +426,7 @@ impl Fit {
         let settings: Vec<Value> = (0..curve.settings.len())
             .map(|k| {
                 json!({
-                    "setting_bar": curve.settings[k].map(|s| s / BAR),
+                    "setting_bar": self.stated_settings[k].map(|s| s / BAR),
                     "p_set": self.optimum.model.p_sets[k],
                     "Q_set": self.optimum.model.values.Q_set,
                     "p_set_bar": self.optimum.model.p_sets[k] / BAR,
@@ -578,7 +624,11 @@ impl Fit {
                 "  p_set {:8.3} bar at Q_set {:.3} L/min ({}), yo = {:.4} mm -> {}",
                 self.optimum.model.p_sets[k] / BAR,
                 self.optimum.model.values.Q_set / LPM,
-                if curve.settings[k].is_some() { "as the curve states" } else { "fitted" },
+                match (self.stated_settings[k], curve.settings[k]) {
+                    (Some(a), Some(b)) if a != b => format!("the nearest reachable to the stated {:.2} bar", a / BAR),
+                    (Some(_), _) => "as the curve states".to_string(),
+                    _ => "fitted".to_string(),
+                },
                 self.optimum.model.set_points[k].yo * 1e3,
                 self.ssv_name(k)
             );
