@@ -101,11 +101,16 @@ fn parse() -> Result<Args, String> {
 /// The `calibrate` command: fits, writes the files, prints the summary; `Ok(true)`
 /// where the fit is flagged.
 fn calibrate(a: &Args) -> Result<bool, String> {
-    let curve = a.curve.as_deref().ok_or("calibrate needs --curve FILE.csv")?;
+    let curve = a
+        .curve
+        .as_deref()
+        .ok_or("calibrate needs --curve FILE.csv")?;
     let out = a.out.as_deref().ok_or("calibrate needs --out DIR")?;
-    let curve = valve::calibrate::Curve::read(std::path::Path::new(curve)).map_err(|e| e.to_string())?;
+    let curve =
+        valve::calibrate::Curve::read(std::path::Path::new(curve)).map_err(|e| e.to_string())?;
     Params::new(a.values).map_err(|e| format!("the starting valve (--set): {e}"))?;
-    let fit = valve::calibrate::calibrate(&a.values, curve, &a.free, &mut |line| eprintln!("{line}"))?;
+    let fit =
+        valve::calibrate::calibrate(&a.values, curve, &a.free, &mut |line| eprintln!("{line}"))?;
     let files = fit.write(std::path::Path::new(out))?;
     print!("{}", fit.summary());
     for f in files {

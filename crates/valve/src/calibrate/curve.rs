@@ -57,10 +57,15 @@ impl Curve {
             .enumerate()
             .map(|(i, l)| (i + 1, l.trim()))
             .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-        let (hline, header) = lines
-            .next()
-            .ok_or_else(|| CurveError(format!("{source}: empty file (expected a header row with Q_lpm,p_bar)")))?;
-        let names: Vec<&str> = header.split(',').map(|s| s.trim().trim_matches('"')).collect();
+        let (hline, header) = lines.next().ok_or_else(|| {
+            CurveError(format!(
+                "{source}: empty file (expected a header row with Q_lpm,p_bar)"
+            ))
+        })?;
+        let names: Vec<&str> = header
+            .split(',')
+            .map(|s| s.trim().trim_matches('"'))
+            .collect();
         let col = |n: &str| names.iter().position(|c| *c == n);
         let (Some(iq), Some(ip)) = (col("Q_lpm"), col("p_bar")) else {
             return Err(err(
@@ -104,7 +109,10 @@ impl Curve {
             }
             let p = num(ip, "p_bar")?;
             if p <= 0.0 {
-                return Err(err(line, format!("p_bar = {p} bar: the inlet pressure must be > 0 bar (gauge)")));
+                return Err(err(
+                    line,
+                    format!("p_bar = {p} bar: the inlet pressure must be > 0 bar (gauge)"),
+                ));
             }
             let branch = match ib {
                 None => Branch::Rising,
@@ -112,7 +120,10 @@ impl Curve {
                     "rising" => Branch::Rising,
                     "falling" => Branch::Falling,
                     other => {
-                        return Err(err(line, format!("branch = '{other}': expected rising or falling")))
+                        return Err(err(
+                            line,
+                            format!("branch = '{other}': expected rising or falling"),
+                        ))
                     }
                 },
             };
@@ -121,7 +132,10 @@ impl Curve {
                 Some(i) => {
                     let s = num(i, "setting_bar")?;
                     if s <= 0.0 {
-                        return Err(err(line, format!("setting_bar = {s} bar: a set pressure must be > 0 bar")));
+                        return Err(err(
+                            line,
+                            format!("setting_bar = {s} bar: a set pressure must be > 0 bar"),
+                        ));
                     }
                     let s = s * BAR;
                     match settings.iter().position(|x| *x == Some(s)) {
@@ -156,7 +170,10 @@ impl Curve {
 
     /// The points of setting `k`.
     pub fn of_setting(&self, k: usize) -> impl Iterator<Item = (usize, &Point)> {
-        self.points.iter().enumerate().filter(move |(_, p)| p.setting == k)
+        self.points
+            .iter()
+            .enumerate()
+            .filter(move |(_, p)| p.setting == k)
     }
 
     /// The curve as CSV text in the format [`Curve::parse`] reads (all four columns).

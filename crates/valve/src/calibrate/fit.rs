@@ -165,7 +165,11 @@ impl Problem {
                 .iter()
                 .filter(|p| p.branch == Branch::Rising)
                 .chain(curve.points.iter())
-                .min_by(|a, b| (a.Q - base.Q_set).abs().total_cmp(&(b.Q - base.Q_set).abs()));
+                .min_by(|a, b| {
+                    (a.Q - base.Q_set)
+                        .abs()
+                        .total_cmp(&(b.Q - base.Q_set).abs())
+                });
             if let Some(p) = near {
                 base.p_set = p.p.clamp(1e5, crate::model::P_SET_MAX);
             }
@@ -309,7 +313,10 @@ impl Problem {
                 }
             }
             let (mh, h) = column.ok_or_else(|| {
-                format!("the sensitivity to {} failed on both sides: {last_err}", a.name())
+                format!(
+                    "the sensitivity to {} failed on both sides: {last_err}",
+                    a.name()
+                )
             })?;
             for i in 0..n {
                 j[(i, k)] = (mh.pressure[i] - m.pressure[i]) / BAR / h;
@@ -510,7 +517,10 @@ impl Identified {
         } else {
             "not seen by the points (infinite standard error)".to_string()
         };
-        let sens = format!("a 1 % change moves the curve by {:.3} bar rms", self.sensitivity);
+        let sens = format!(
+            "a 1 % change moves the curve by {:.3} bar rms",
+            self.sensitivity
+        );
         if let Some(b) = self.at_bound {
             return format!("held on its {b} search bound: the curve pushes it out of the physical range ({sens})");
         }
@@ -560,7 +570,11 @@ pub fn identify(pb: &Problem, o: &Optimum) -> (Vec<Identified>, f64) {
         .collect();
     let ssr: f64 = o.residuals.iter().map(|r| r * r).sum();
     let dof = m as isize - n as isize;
-    let s_fit = if dof > 0 { (ssr / dof as f64).sqrt() } else { 0.0 };
+    let s_fit = if dof > 0 {
+        (ssr / dof as f64).sqrt()
+    } else {
+        0.0
+    };
     let sigma = s_fit.max(SIGMA_FLOOR / BAR);
     // Covariance by SVD of the columns not on a bound.
     let inner: Vec<usize> = (0..n).filter(|&k| at_bound[k].is_none()).collect();

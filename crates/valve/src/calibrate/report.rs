@@ -2,10 +2,12 @@
 //! summary, and the fitted valve's data sheet with its flags.
 #![allow(non_snake_case)]
 
-use super::fit::{identify, minimise, rms, Identified, Optimum, Problem, Progress, DETERMINED_RSE, SIGMA_FLOOR};
+use super::curve::Curve;
+use super::fit::{
+    identify, minimise, rms, Identified, Optimum, Problem, Progress, DETERMINED_RSE, SIGMA_FLOOR,
+};
 use super::space::{self, Axis};
 use super::ssv;
-use super::curve::Curve;
 use crate::datasheet::characteristic::{characteristic, Characteristic};
 use crate::datasheet::dynamics::{transient, Scenario, Transient};
 use crate::datasheet::search::Rng;
@@ -130,7 +132,8 @@ pub fn calibrate(
         log(m);
     }
     let pb = Problem::new(base, near, free)?;
-    let mut f = fit_problem(pb, log, t0).map_err(|e| format!("{err}; and at the nearest reachable setting: {e}"))?;
+    let mut f = fit_problem(pb, log, t0)
+        .map_err(|e| format!("{err}; and at the nearest reachable setting: {e}"))?;
     f.stated_settings = stated;
     for m in moved.into_iter().rev() {
         f.flags.insert(0, m);
@@ -138,7 +141,11 @@ pub fn calibrate(
     Ok(f)
 }
 
-fn fit_problem(pb: Problem, log: &mut dyn FnMut(&str), t0: std::time::Instant) -> Result<Fit, String> {
+fn fit_problem(
+    pb: Problem,
+    log: &mut dyn FnMut(&str),
+    t0: std::time::Instant,
+) -> Result<Fit, String> {
     for n in &pb.notes {
         log(&format!("note: {n}"));
     }
@@ -147,7 +154,11 @@ fn fit_problem(pb: Problem, log: &mut dyn FnMut(&str), t0: std::time::Instant) -
         if pb.axes.is_empty() {
             "nothing".to_string()
         } else {
-            pb.axes.iter().map(|a| a.name()).collect::<Vec<_>>().join(", ")
+            pb.axes
+                .iter()
+                .map(|a| a.name())
+                .collect::<Vec<_>>()
+                .join(", ")
         },
         pb.curve.points.len(),
         pb.curve.settings.len()
@@ -178,7 +189,10 @@ fn fit_problem(pb: Problem, log: &mut dyn FnMut(&str), t0: std::time::Instant) -
         }
     }
     let mut starts = 1;
-    let good = |o: &Option<Optimum>| o.as_ref().is_some_and(|o| reproduced(&pb.curve, &o.residuals));
+    let good = |o: &Option<Optimum>| {
+        o.as_ref()
+            .is_some_and(|o| reproduced(&pb.curve, &o.residuals))
+    };
     if !good(&best) && !pb.axes.is_empty() {
         log(&format!(
             "the fit does not reproduce every point within {REPRODUCE_BAR} bar (or {} % of it): trying {RESTARTS} more starting points spread over the search bounds",
@@ -204,7 +218,7 @@ fn fit_problem(pb: Problem, log: &mut dyn FnMut(&str), t0: std::time::Instant) -
                 Ok(o) => {
                     let better = best
                         .as_ref()
-                        .map_or(true, |b| rms(&o.residuals) < rms(&b.residuals));
+                        .is_none_or(|b| rms(&o.residuals) < rms(&b.residuals));
                     if better {
                         best = Some(o);
                     }
@@ -313,7 +327,11 @@ fn flags(f: &Fit) -> Vec<String> {
             .iter()
             .filter(|p| p.branch == Branch::Rising)
             .collect();
-        rising.sort_by(|a, b| (a.setting, a.Q).partial_cmp(&(b.setting, b.Q)).unwrap_or(std::cmp::Ordering::Equal));
+        rising.sort_by(|a, b| {
+            (a.setting, a.Q)
+                .partial_cmp(&(b.setting, b.Q))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
         if rising
             .windows(2)
             .any(|w| w[0].setting == w[1].setting && w[1].p < w[0].p - 0.5 * BAR)
@@ -377,7 +395,10 @@ fn flags(f: &Fit) -> Vec<String> {
         }
     }
     let v = &f.optimum.model.values;
-    for r in RANGES.iter().filter(|r| r.name.contains('/') || r.name == "preload") {
+    for r in RANGES
+        .iter()
+        .filter(|r| r.name.contains('/') || r.name == "preload")
+    {
         let q = targets::quantity(v, r.name);
         if !(q >= r.lo && q <= r.hi) {
             out.push(format!(
@@ -457,7 +478,11 @@ impl Fit {
         let mut determined = Map::new();
         let mut left = Map::new();
         for id in &self.identified {
-            let rse = if id.rse.is_finite() { json!(id.rse) } else { Value::Null };
+            let rse = if id.rse.is_finite() {
+                json!(id.rse)
+            } else {
+                Value::Null
+            };
             if id.determined() {
                 determined.insert(id.name.to_string(), rse);
             } else {
@@ -625,7 +650,8 @@ impl Fit {
                 self.optimum.model.p_sets[k] / BAR,
                 self.optimum.model.values.Q_set / LPM,
                 match (self.stated_settings[k], curve.settings[k]) {
-                    (Some(a), Some(b)) if a != b => format!("the nearest reachable to the stated {:.2} bar", a / BAR),
+                    (Some(a), Some(b)) if a != b =>
+                        format!("the nearest reachable to the stated {:.2} bar", a / BAR),
                     (Some(_), _) => "as the curve states".to_string(),
                     _ => "fitted".to_string(),
                 },
@@ -638,11 +664,25 @@ impl Fit {
             let (f, u) = display(a.name(), id.value);
             let (lo, _) = display(a.name(), a.bound.lo);
             let (hi, _) = display(a.name(), a.bound.hi);
-            let _ = writeln!(s, "  {:6} = {f:12.5} {u:5} [{lo:.4}, {hi:.4}]  {}", a.name(), id.words());
+            let _ = writeln!(
+                s,
+                "  {:6} = {f:12.5} {u:5} [{lo:.4}, {hi:.4}]  {}",
+                a.name(),
+                id.words()
+            );
         }
         let _ = writeln!(s, "points (bar; residual = model - data):");
-        let _ = writeln!(s, "  {:>8} {:>8} {:>9} {:>10} {:>10} {:>9}", "setting", "Q L/min", "branch", "data", "model", "residual");
-        for ((p, &res), &m) in curve.points.iter().zip(&self.optimum.residuals).zip(&self.optimum.model.pressure) {
+        let _ = writeln!(
+            s,
+            "  {:>8} {:>8} {:>9} {:>10} {:>10} {:>9}",
+            "setting", "Q L/min", "branch", "data", "model", "residual"
+        );
+        for ((p, &res), &m) in curve
+            .points
+            .iter()
+            .zip(&self.optimum.residuals)
+            .zip(&self.optimum.model.pressure)
+        {
             let _ = writeln!(
                 s,
                 "  {:8.2} {:8.2} {:>9} {:10.3} {:10.3} {:+9.3}{}",
@@ -652,7 +692,11 @@ impl Fit {
                 p.p / BAR,
                 m / BAR,
                 res,
-                if res.abs() > tolerance(p.p) { "  <- outside tolerance" } else { "" }
+                if res.abs() > tolerance(p.p) {
+                    "  <- outside tolerance"
+                } else {
+                    ""
+                }
             );
         }
         let _ = writeln!(

@@ -42,7 +42,13 @@ pub struct Bound {
     pub reason: &'static str,
 }
 
-const fn b(name: &'static str, lo: f64, hi: f64, unit: &'static str, reason: &'static str) -> Bound {
+const fn b(
+    name: &'static str,
+    lo: f64,
+    hi: f64,
+    unit: &'static str,
+    reason: &'static str,
+) -> Bound {
     Bound {
         name,
         lo,
@@ -54,22 +60,106 @@ const fn b(name: &'static str, lo: f64, hi: f64, unit: &'static str, reason: &'s
 
 /// Bounds of parameters that T7 gives no range.
 pub const EXTRA: [Bound; 16] = [
-    b("alpha", 0.35, 1.2, "rad", "main seat half angle 20-69 deg: the cones of poppet and seat valves"),
-    b("beta", 0.26, 1.05, "rad", "pilot poppet half angle 15-60 deg: the cones of pilot poppets"),
-    b("Cds", 0.5, 1.0, "1", "discharge coefficient: sharp-edged (0.6) to well rounded (1)"),
-    b("Cc1", 0.5, 1.0, "1", "jet contraction coefficient: sharp-edged (0.61) to none (1)"),
-    b("Cdp", 0.5, 1.0, "1", "discharge coefficient: sharp-edged (0.6) to well rounded (1)"),
-    b("Cc2", 0.5, 1.0, "1", "jet contraction coefficient: sharp-edged (0.61) to none (1)"),
+    b(
+        "alpha",
+        0.35,
+        1.2,
+        "rad",
+        "main seat half angle 20-69 deg: the cones of poppet and seat valves",
+    ),
+    b(
+        "beta",
+        0.26,
+        1.05,
+        "rad",
+        "pilot poppet half angle 15-60 deg: the cones of pilot poppets",
+    ),
+    b(
+        "Cds",
+        0.5,
+        1.0,
+        "1",
+        "discharge coefficient: sharp-edged (0.6) to well rounded (1)",
+    ),
+    b(
+        "Cc1",
+        0.5,
+        1.0,
+        "1",
+        "jet contraction coefficient: sharp-edged (0.61) to none (1)",
+    ),
+    b(
+        "Cdp",
+        0.5,
+        1.0,
+        "1",
+        "discharge coefficient: sharp-edged (0.6) to well rounded (1)",
+    ),
+    b(
+        "Cc2",
+        0.5,
+        1.0,
+        "1",
+        "jet contraction coefficient: sharp-edged (0.61) to none (1)",
+    ),
     b("Cdv", 0.5, 1.0, "1", "discharge coefficient of the DCV"),
-    b("Ls", 3e-3, 40e-3, "m", "sealing length of a size-10 main piston"),
-    b("fc", 0.0, 5e-6, "m2", "Coulomb friction per unit P1 up to 1 % of the piston area's pressure force"),
-    b("Fpr", 0.0, 50.0, "N", "seal preload friction of an O-ring-sealed piston at most"),
+    b(
+        "Ls",
+        3e-3,
+        40e-3,
+        "m",
+        "sealing length of a size-10 main piston",
+    ),
+    b(
+        "fc",
+        0.0,
+        5e-6,
+        "m2",
+        "Coulomb friction per unit P1 up to 1 % of the piston area's pressure force",
+    ),
+    b(
+        "Fpr",
+        0.0,
+        50.0,
+        "N",
+        "seal preload friction of an O-ring-sealed piston at most",
+    ),
     b("rho", 820.0, 920.0, "kg/m3", "mineral hydraulic oils"),
-    b("nu", 10e-6, 100e-6, "m2/s", "ISO VG 10 to 100 at working temperature"),
-    b("B", 0.7e9, 1.8e9, "Pa", "effective bulk modulus of oil with some air and hose compliance"),
-    b("V", 1e-5, 1e-3, "m3", "inlet volume: the valve's bore to a long pump line"),
-    b("kl", 0.0, 1e-11, "m3/(s.Pa)", "leakage up to 0.06 L/min at 100 bar"),
-    b(P_SET, 1e5, P_SET_MAX, "Pa", "the FMU's range of p_set (0, 630 bar]"),
+    b(
+        "nu",
+        10e-6,
+        100e-6,
+        "m2/s",
+        "ISO VG 10 to 100 at working temperature",
+    ),
+    b(
+        "B",
+        0.7e9,
+        1.8e9,
+        "Pa",
+        "effective bulk modulus of oil with some air and hose compliance",
+    ),
+    b(
+        "V",
+        1e-5,
+        1e-3,
+        "m3",
+        "inlet volume: the valve's bore to a long pump line",
+    ),
+    b(
+        "kl",
+        0.0,
+        1e-11,
+        "m3/(s.Pa)",
+        "leakage up to 0.06 L/min at 100 bar",
+    ),
+    b(
+        P_SET,
+        1e5,
+        P_SET_MAX,
+        "Pa",
+        "the FMU's range of p_set (0, 630 bar]",
+    ),
 ];
 
 /// Parameters that are never fitted, and why.
@@ -91,7 +181,13 @@ pub fn bound(name: &str) -> Result<Bound, String> {
         return Err(format!("{name} cannot be fitted: {why}"));
     }
     if let Some(r) = RANGES.iter().find(|r| r.name == name) {
-        return Ok(b(r.name, r.lo, r.hi, r.unit, "T7: the range of a size-10 valve"));
+        return Ok(b(
+            r.name,
+            r.lo,
+            r.hi,
+            r.unit,
+            "T7: the range of a size-10 valve",
+        ));
     }
     if let Some(x) = EXTRA.iter().find(|x| x.name == name) {
         return Ok(*x);
@@ -101,7 +197,11 @@ pub fn bound(name: &str) -> Result<Bound, String> {
     } else {
         Err(format!(
             "{name} is not a parameter of the valve (the FMU's names: {})",
-            PARAM_SPECS.iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
+            PARAM_SPECS
+                .iter()
+                .map(|s| s.name)
+                .collect::<Vec<_>>()
+                .join(", ")
         ))
     }
 }

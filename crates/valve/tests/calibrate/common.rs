@@ -30,7 +30,8 @@ pub fn start(free: &[&str]) -> ParamValues {
     let d = ParamValues::default();
     let mut v = truth();
     for n in free {
-        v.set(n, d.get(n).expect("a parameter")).expect("a parameter");
+        v.set(n, d.get(n).expect("a parameter"))
+            .expect("a parameter");
     }
     v
 }
@@ -40,7 +41,10 @@ pub const FLOWS: [f64; 10] = [2.0, 5.0, 10.0, 20.0, 35.0, 50.0, 65.0, 80.0, 100.
 
 /// The rising curve of `v` at `p_set` [Pa], setting not stated.
 pub fn one_curve(v: &ParamValues, p_set: f64) -> Curve {
-    let pts: Vec<_> = FLOWS.iter().map(|&q| (q * LPM, Branch::Rising, 0)).collect();
+    let pts: Vec<_> = FLOWS
+        .iter()
+        .map(|&q| (q * LPM, Branch::Rising, 0))
+        .collect();
     model_curve(v, &[p_set], &pts, false).expect("the truth has a curve")
 }
 
@@ -68,7 +72,11 @@ pub fn fit(start: &ParamValues, curve: Curve, free: &[&str]) -> Fit {
 pub fn check_determined(f: &Fit, truth: &ParamValues, p_set: f64, tol: f64) -> usize {
     let mut n = 0;
     for id in f.identified.iter().filter(|i| i.determined()) {
-        let want = if id.name == "p_set" { p_set } else { truth.get(id.name).expect("a parameter") };
+        let want = if id.name == "p_set" {
+            p_set
+        } else {
+            truth.get(id.name).expect("a parameter")
+        };
         let rel = (id.value - want) / want;
         assert!(
             rel.abs() <= tol,

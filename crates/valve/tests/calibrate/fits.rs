@@ -17,9 +17,17 @@ fn one_curve_unknown_setting_comes_back() {
     assert!(f.reproduced, "{}", f.summary());
     assert!(rms(&f.optimum.residuals) < 0.01, "{}", f.summary());
     let n = check_determined(&f, &t, P160, 0.02);
-    assert!(n >= 2, "p_set and at least one more determined:\n{}", f.summary());
+    assert!(
+        n >= 2,
+        "p_set and at least one more determined:\n{}",
+        f.summary()
+    );
     // The setting found is the one the curve was made at.
-    assert!((f.optimum.model.p_sets[0] - P160).abs() < 0.2 * BAR, "{}", f.summary());
+    assert!(
+        (f.optimum.model.p_sets[0] - P160).abs() < 0.2 * BAR,
+        "{}",
+        f.summary()
+    );
 }
 
 /// Three stated settings, rising and falling: four free parameters, the
@@ -32,11 +40,17 @@ fn several_settings_both_branches_come_back() {
     let f = fit(&start(&free), several(&t, &sets), &free);
     assert!(f.reproduced, "{}", f.summary());
     assert!(rms(&f.optimum.residuals) < 0.01, "{}", f.summary());
-    assert_eq!(f.optimum.model.p_sets, sets.to_vec(), "the stated settings are kept");
+    assert_eq!(
+        f.optimum.model.p_sets,
+        sets.to_vec(),
+        "the stated settings are kept"
+    );
     let n = check_determined(&f, &t, f64::NAN, 0.02);
     assert!(n >= 2, "at least two of four determined:\n{}", f.summary());
     assert!(
-        f.identified.iter().any(|i| i.name == "fc" && i.determined()),
+        f.identified
+            .iter()
+            .any(|i| i.name == "fc" && i.determined()),
         "the falling branch determines the friction:\n{}",
         f.summary()
     );
@@ -62,9 +76,17 @@ fn noisy_points_fit_within_0_8_bar_rms_of_the_clean_curve() {
         for p in &mut noisy.points {
             p.p += (rng.uniform() - 0.5) * 1.0 * BAR;
         }
-        let free: &[&str] = if sets.len() == 1 { &[] } else { &["xoo", "Ds", "kx"] };
+        let free: &[&str] = if sets.len() == 1 {
+            &[]
+        } else {
+            &["xoo", "Ds", "kx"]
+        };
         let f = fit(&start(&["xoo", "Ds", "kx"]), noisy, free);
-        let pts: Vec<_> = clean.points.iter().map(|p| (p.Q, p.branch, p.setting)).collect();
+        let pts: Vec<_> = clean
+            .points
+            .iter()
+            .map(|p| (p.Q, p.branch, p.setting))
+            .collect();
         let model = model_curve(&f.optimum.model.values, &f.optimum.model.p_sets, &pts, true)
             .expect("the fitted valve has a curve");
         let d: Vec<f64> = model
@@ -73,7 +95,12 @@ fn noisy_points_fit_within_0_8_bar_rms_of_the_clean_curve() {
             .zip(&clean.points)
             .map(|(m, c)| (m.p - c.p) / BAR)
             .collect();
-        assert!(rms(&d) <= 0.8, "rms {:.3} bar from the clean curve\n{}", rms(&d), f.summary());
+        assert!(
+            rms(&d) <= 0.8,
+            "rms {:.3} bar from the clean curve\n{}",
+            rms(&d),
+            f.summary()
+        );
         // The noise shows in the residuals and so in the standard errors.
         assert!(f.sigma > 0.15, "sigma {:.3} bar", f.sigma);
     }
@@ -105,8 +132,16 @@ fn a_2_bar_setting_is_flagged_with_the_nearest_fit() {
     let text = "Q_lpm,p_bar,setting_bar\n5,2.1,2\n30,2.3,2\n60,2.5,2\n120,2.8,2\n";
     let c = Curve::parse(text, "two_bar.csv").expect("a curve");
     let f = fit(&valve::model::ParamValues::default(), c, &[]);
-    assert!(f.flags[0].contains("THE SETTING 2.00 bar CANNOT BE SET"), "{:?}", f.flags);
-    assert!(f.flags.iter().any(|m| m.contains("CANNOT PRODUCE")), "{:?}", f.flags);
+    assert!(
+        f.flags[0].contains("THE SETTING 2.00 bar CANNOT BE SET"),
+        "{:?}",
+        f.flags
+    );
+    assert!(
+        f.flags.iter().any(|m| m.contains("CANNOT PRODUCE")),
+        "{:?}",
+        f.flags
+    );
     assert!(f.optimum.model.p_sets[0] > 2.0 * BAR);
     assert_eq!(f.to_json()["settings"][0]["setting_bar"], 2.0);
 }
@@ -118,14 +153,23 @@ fn a_one_point_curve_fits_p_set_alone() {
     let f = fit(&valve::model::ParamValues::default(), c, &[]);
     let names: Vec<&str> = f.identified.iter().map(|i| i.name).collect();
     assert_eq!(names, ["p_set"]);
-    assert!(f.problem.notes.iter().any(|n| n.contains("xoo, Ds held")), "{:?}", f.problem.notes);
+    assert!(
+        f.problem.notes.iter().any(|n| n.contains("xoo, Ds held")),
+        "{:?}",
+        f.problem.notes
+    );
     assert!(f.optimum.residuals[0].abs() < 1e-3);
     // P at 30 L/min is above p_set (at 1 L/min): the curve rises.
     let ps = f.optimum.model.p_sets[0];
-    assert!(ps < 150.0 * BAR && ps > 140.0 * BAR, "p_set {} bar", ps / BAR);
+    assert!(
+        ps < 150.0 * BAR && ps > 140.0 * BAR,
+        "p_set {} bar",
+        ps / BAR
+    );
     // One point of the truth at a stated setting, one free parameter: it comes back.
     let t = truth();
-    let c = model_curve(&t, &[148.0 * BAR], &[(30.0 * LPM, Branch::Rising, 0)], true).expect("a curve");
+    let c =
+        model_curve(&t, &[148.0 * BAR], &[(30.0 * LPM, Branch::Rising, 0)], true).expect("a curve");
     let f = fit(&start(&["xoo"]), c, &["xoo"]);
     assert_eq!(f.identified.len(), 1);
     assert!(f.optimum.residuals[0].abs() < 1e-3, "{}", f.summary());

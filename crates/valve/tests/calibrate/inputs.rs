@@ -19,7 +19,18 @@ fn the_csv_reader_takes_the_four_columns_in_any_order() {
     assert!((c.points[0].Q - 10.0 * LPM).abs() < 1e-15);
     assert_eq!(c.points[0].line, 3);
     // Round trip.
-    assert_eq!(Curve::parse(&c.to_csv(), "again").expect("a curve"), Curve { points: c.points.iter().enumerate().map(|(i, p)| valve::calibrate::Point { line: i + 2, ..*p }).collect(), ..c.clone() });
+    assert_eq!(
+        Curve::parse(&c.to_csv(), "again").expect("a curve"),
+        Curve {
+            points: c
+                .points
+                .iter()
+                .enumerate()
+                .map(|(i, p)| valve::calibrate::Point { line: i + 2, ..*p })
+                .collect(),
+            ..c.clone()
+        }
+    );
 }
 
 #[test]
@@ -28,10 +39,19 @@ fn bad_files_are_messages_with_their_line() {
         ("", "empty file"),
         ("Q,p\n1,2\n", "must name the columns Q_lpm"),
         ("Q_lpm,p_bar\n", "no points"),
-        ("Q_lpm,p_bar\n10,abc\n", "t.csv:2: p_bar = 'abc' is not a number"),
+        (
+            "Q_lpm,p_bar\n10,abc\n",
+            "t.csv:2: p_bar = 'abc' is not a number",
+        ),
         ("Q_lpm,p_bar\n-1,100\n", "t.csv:2: Q_lpm = -1"),
-        ("Q_lpm,p_bar\n10,100\n20\n", "t.csv:3: no value in column p_bar"),
-        ("Q_lpm,p_bar,branch\n10,100,up\n", "expected rising or falling"),
+        (
+            "Q_lpm,p_bar\n10,100\n20\n",
+            "t.csv:3: no value in column p_bar",
+        ),
+        (
+            "Q_lpm,p_bar,branch\n10,100,up\n",
+            "expected rising or falling",
+        ),
         ("Q_lpm,p_bar,setting_bar\n10,100,0\n", "setting_bar = 0"),
         ("Q_lpm,p_bar\n10,inf\n", "not finite"),
     ] {
@@ -60,11 +80,17 @@ fn the_free_set_is_checked() {
     }
     let p = named(&["kx"]).expect("a problem");
     let n: Vec<&str> = p.axes.iter().map(|a| a.name()).collect();
-    assert_eq!(n, ["p_set", "kx"], "p_set is free where the curve states no setting");
+    assert_eq!(
+        n,
+        ["p_set", "kx"],
+        "p_set is free where the curve states no setting"
+    );
     // With a stated setting p_set may not be freed.
     let c2 = Curve::parse("Q_lpm,p_bar,setting_bar\n5,100,99\n", "t").expect("a curve");
     let v = vec!["p_set".to_string()];
-    assert!(Problem::new(&base, c2, &v).expect_err("p_set").contains("keeps"));
+    assert!(Problem::new(&base, c2, &v)
+        .expect_err("p_set")
+        .contains("keeps"));
     // The bounds are T7's where T7 has a range.
     let ds = p.axes.iter().find(|a| a.name() == "kx").expect("kx");
     assert_eq!((ds.bound.lo, ds.bound.hi), (1e3, 5e4));
@@ -73,6 +99,11 @@ fn the_free_set_is_checked() {
 #[test]
 fn every_parameter_unit_has_its_si_base_exponents() {
     for s in PARAM_SPECS.iter() {
-        assert!(ssv::base_exponents(s.unit).is_some(), "{}: unit {}", s.name, s.unit);
+        assert!(
+            ssv::base_exponents(s.unit).is_some(),
+            "{}: unit {}",
+            s.name,
+            s.unit
+        );
     }
 }
