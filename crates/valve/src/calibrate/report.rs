@@ -198,18 +198,28 @@ fn fit_problem(
             "the fit does not reproduce every point within {REPRODUCE_BAR} bar (or {} % of it): trying {RESTARTS} more starting points spread over the search bounds",
             100.0 * REPRODUCE_REL
         ));
+        // A Latin hypercube over the middle 80 % of every axis (in its coordinate):
+        // each axis's range cut into RESTARTS cells, each start in another cell of each.
         let mut rng = Rng::new(7);
+        let cells: Vec<Vec<usize>> = pb
+            .axes
+            .iter()
+            .map(|_| {
+                let mut perm: Vec<usize> = (0..RESTARTS).collect();
+                for i in (1..RESTARTS).rev() {
+                    perm.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
+                }
+                perm
+            })
+            .collect();
         for s in 1..=RESTARTS {
-            // A point of a Latin hypercube over the middle 80 % of every axis (in
-            // its coordinate), so that the starts spread over the box.
             let z: Vec<f64> = pb
                 .axes
                 .iter()
                 .enumerate()
                 .map(|(k, a)| {
                     let (lo, hi) = a.z_range();
-                    let cell = ((s - 1) * (k + 3) + k) % RESTARTS;
-                    let t = (cell as f64 + rng.uniform()) / RESTARTS as f64;
+                    let t = (cells[k][s - 1] as f64 + rng.uniform()) / RESTARTS as f64;
                     lo + (hi - lo) * (0.1 + 0.8 * t)
                 })
                 .collect();
