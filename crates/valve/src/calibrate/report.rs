@@ -142,7 +142,7 @@ pub fn calibrate(
 }
 
 fn fit_problem(
-    pb: Problem,
+    mut pb: Problem,
     log: &mut dyn FnMut(&str),
     t0: std::time::Instant,
 ) -> Result<Fit, String> {
@@ -243,7 +243,7 @@ fn fit_problem(
     let optimum = best.ok_or_else(|| {
         format!(
             "no starting point gives a model of the curve: {}",
-            first_err.unwrap_or_default()
+            first_err.clone().unwrap_or_default()
         )
     })?;
     log(&format!(
@@ -267,6 +267,11 @@ fn fit_problem(
         .map_err(|e| e.to_string())
         .and_then(|p| transient(&p, Scenario::S1, 1e-3, 0.9));
     let ok = reproduced(&pb.curve, &optimum.residuals);
+    if let Some(e) = &first_err {
+        pb.notes.push(format!(
+            "the fit could not start from the starting valve: {e}"
+        ));
+    }
     let mut fit = Fit {
         stated_settings: pb.curve.settings.clone(),
         problem: pb,
@@ -567,8 +572,13 @@ impl Fit {
                     "yo_mm": s.yo * 1e3,
                     "P_at_120_lpm_bar": rated.map(|o| o.P() / BAR),
                     "override_percent": rated.map(|o| 100.0 * (o.P() - s.p_set) / s.p_set),
-                    "hysteresis_bar": h / BAR,
-                    "hysteresis_at_lpm": hq / LPM,
+                    "hysteresis_max_bar": h / BAR,
+                    "hysteresis_max_at_lpm": hq / LPM,
+                    "hysteresis_at_60_lpm_bar": c.and_then(|c| {
+                        let r = c.rising.iter().find(|o| (o.Qp - 60.0 * LPM).abs() < 1e-12)?;
+                        let f = c.falling.iter().find(|o| o.Qp == r.Qp)?;
+                        Some((r.P() - f.P()) / BAR)
+                    }),
                     "main_stage_opens_at_lpm": c.and_then(|c| c.opening).map(|(q, _)| q / LPM),
                     "main_stage_opens_at_bar": c.and_then(|c| c.opening).map(|(_, p)| p / BAR),
                     "main_lift_at_120_lpm_mm": rated.map(|o| o.x[idx::X] * 1e3),

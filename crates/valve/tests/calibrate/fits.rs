@@ -176,3 +176,26 @@ fn a_one_point_curve_fits_p_set_alone() {
     check_determined(&f, &t, f64::NAN, 0.02);
     let _ = (Branch::Rising, LPM);
 }
+
+/// A starting valve with too much pilot damping: the fit is returned, and the
+/// data sheet of the fitted valve says loudly that it is unstable.
+#[test]
+fn a_chattering_fitted_valve_is_flagged() {
+    let v = valve::model::ParamValues {
+        cy: 100.0,
+        ..Default::default()
+    };
+    let c = Curve::parse("Q_lpm,p_bar\n30,150\n", "one.csv").expect("a curve");
+    let f = fit(&v, c, &[]);
+    assert!(f.reproduced, "{}", f.summary());
+    assert!(
+        f.flags
+            .iter()
+            .any(|m| m.starts_with("THE FITTED VALVE CHATTERS")),
+        "{:?}",
+        f.flags
+    );
+    assert!(f.summary().contains("!!! THE FITTED VALVE CHATTERS"));
+    let j = f.to_json();
+    assert_eq!(j["datasheet"]["settings"][0]["stable"], false);
+}
