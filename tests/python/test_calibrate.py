@@ -10,8 +10,9 @@ The FMU's present friction law Ff = Fc tanh(vx / vs) lets the main piston creep 
 ramp, so the FMU then reads the friction-free (static) branch, the middle of the hysteresis,
 instead of the rising or falling one (docs: the friction law (14) is to hold a resting piston).
 Where the FMU has that law (seven states), the 0.3 bar check stays as it is and is marked as
-an expected failure, but only after the FMU's readings are shown to be the oracle's static
-branch of the fitted valve within 0.3 bar: any other deviation fails.
+an expected failure, but only after every reading of the FMU is shown to lie between the
+oracle's static (friction-free) branch of the fitted valve and the catalogue's branch (within
+0.05 bar): any other deviation fails.
 """
 
 from __future__ import annotations
@@ -93,9 +94,14 @@ def static_branch(md, params, pts):
     return [by_q[pt["Q_lpm"] * LPM] for pt in pts]
 
 
+# How far outside the band between the static branch and the catalogue's branch a reading of
+# the FMU with the regularised friction may be [bar]: the solver's and the ramp's own error.
+TOL_BAND = 0.05
+
+
 def check_through_fmu(md, fit, out, fmu_path):
     """The user's check: every catalogue point within 0.3 bar on the FMU's slow ramp."""
-    lines, static_dev, worst = [], 0.0, 0.0
+    lines, outside_band, worst = [], 0.0, 0.0
     for k, s in enumerate(fit["settings"]):
         params = calibrate_fmpy.parameters_from_ssv(Path(out) / s["ssv"])
         pts = [p for p in fit["points"] if abs(p["setting_bar"] - s["p_set_bar"]) < 1e-9]
@@ -104,7 +110,8 @@ def check_through_fmu(md, fit, out, fmu_path):
         for p, P, S in zip(pts, got, stat):
             d = P / BAR - p["p_bar"]
             worst = max(worst, abs(d))
-            static_dev = max(static_dev, abs(P - S) / BAR)
+            lo, hi = sorted((S / BAR, p["p_bar"]))
+            outside_band = max(outside_band, lo - P / BAR, P / BAR - hi)
             lines.append(
                 f"{s['p_set_bar']:.1f} bar {p['Q_lpm']:6.1f} L/min {p['branch']:7}: catalogue {p['p_bar']:.3f}, "
                 f"FMU {P / BAR:.3f} ({d:+.3f}) bar; static branch {S / BAR:.3f} bar"
@@ -113,14 +120,16 @@ def check_through_fmu(md, fit, out, fmu_path):
     if worst <= TOL_FMU:
         return
     if seven_states(md):
-        assert static_dev <= TOL_FMU, (
+        # Only the friction creep: each reading between the static branch and the catalogue's.
+        assert outside_band <= TOL_BAND, (
             f"the FMU misses the catalogue points by up to {worst:.3f} bar, and not only by the "
-            f"friction creep: up to {static_dev:.3f} bar from the static branch\n{table}"
+            f"friction creep: a reading {outside_band:.3f} bar outside the band between the static "
+            f"branch and the catalogue's branch\n{table}"
         )
         pytest.xfail(
-            f"the FMU's friction law Fc tanh(vx/vs) reads the static branch on a {T_RAMP:g} s ramp: up to "
-            f"{worst:.3f} bar from the catalogue (limit {TOL_FMU} bar), within {static_dev:.3f} bar of "
-            f"the static branch\n{table}"
+            f"the FMU's friction law Fc tanh(vx/vs) creeps towards the static branch on a {T_RAMP:g} s "
+            f"ramp: up to {worst:.3f} bar from the catalogue (limit {TOL_FMU} bar), every reading "
+            f"between the static branch and the catalogue's branch\n{table}"
         )
     raise AssertionError(f"a point is missed by {worst:.3f} bar > {TOL_FMU} bar\n{table}")
 
