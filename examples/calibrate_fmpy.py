@@ -143,7 +143,7 @@ def main(argv=None):
     print(f"{'setting bar':>11} {'Q L/min':>8} {'branch':>8} {'catalogue bar':>13} {'FMU bar':>9} {'FMU - cat. bar':>14}")
     for k, s in enumerate(fit["settings"]):
         params, _ = load_fit(a.fit_dir, a.json and k == 0, k)
-        pts = [p for p in fit["points"] if abs(p["setting_bar"] - s["p_set_bar"]) < 1e-9]
+        pts = [p for p in fit["points"] if p["setting"] == k]
         got, _ = slow_ramp(params, pts, T=a.T, fmu=a.fmu)
         for p, P in zip(pts, got):
             d = P / BAR - p["p_bar"]

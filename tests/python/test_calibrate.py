@@ -104,7 +104,7 @@ def check_through_fmu(md, fit, out, fmu_path):
     lines, outside_band, worst = [], 0.0, 0.0
     for k, s in enumerate(fit["settings"]):
         params = calibrate_fmpy.parameters_from_ssv(Path(out) / s["ssv"])
-        pts = [p for p in fit["points"] if abs(p["setting_bar"] - s["p_set_bar"]) < 1e-9]
+        pts = [p for p in fit["points"] if p["setting"] == k]
         got, _ = calibrate_fmpy.slow_ramp(params, pts, T=T_RAMP, fmu=fmu_path)
         stat = static_branch(md, params, pts) if seven_states(md) else [np.nan] * len(pts)
         for p, P, S in zip(pts, got, stat):
