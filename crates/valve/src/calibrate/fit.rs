@@ -539,9 +539,13 @@ impl Identified {
     }
 }
 
-/// The statistics of the optimum `o` of `pb`.
+/// The statistics of the optimum `o` of `pb`: what each free parameter is, the
+/// residual standard deviation used [bar], and the condition number of the
+/// Jacobian per relative change over the parameters not on a bound (1: the
+/// points see every parameter independently; 1e6 and more: some combination of
+/// them hardly at all).
 #[must_use]
-pub fn identify(pb: &Problem, o: &Optimum) -> (Vec<Identified>, f64) {
+pub fn identify(pb: &Problem, o: &Optimum) -> (Vec<Identified>, f64, f64) {
     let m = o.residuals.len();
     let n = pb.axes.len();
     let values: Vec<f64> = pb.axes.iter().zip(&o.z).map(|(a, &z)| a.value(z)).collect();
@@ -580,12 +584,18 @@ pub fn identify(pb: &Problem, o: &Optimum) -> (Vec<Identified>, f64) {
     let inner: Vec<usize> = (0..n).filter(|&k| at_bound[k].is_none()).collect();
     let mut rse = vec![f64::INFINITY; n];
     let mut corr = DMatrix::<f64>::zeros(n, n);
+    let mut condition = f64::NAN;
     if !inner.is_empty() && m > 0 {
         let a = DMatrix::from_fn(m, inner.len(), |i, k| jr[(i, inner[k])]);
         let svd = a.svd(false, true);
         if let Some(vt) = svd.v_t {
             let s = &svd.singular_values;
             let smax = s.amax();
+            condition = if s.len() < inner.len() {
+                f64::INFINITY
+            } else {
+                smax / s.min()
+            };
             let ni = inner.len();
             let mut cov = DMatrix::<f64>::zeros(ni, ni);
             let mut blind = vec![false; ni];
@@ -646,7 +656,7 @@ pub fn identify(pb: &Problem, o: &Optimum) -> (Vec<Identified>, f64) {
             }
         })
         .collect();
-    (ids, sigma)
+    (ids, sigma, condition)
 }
 
 /// The curve the model itself gives for the valve `v` at the set pressures

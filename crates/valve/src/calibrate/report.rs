@@ -63,6 +63,8 @@ pub struct Fit {
     pub identified: Vec<Identified>,
     /// The residual standard deviation the standard errors use [bar].
     pub sigma: f64,
+    /// The condition number of the Jacobian per relative change (see [`identify`]).
+    pub condition: f64,
     /// Per setting of the curve.
     pub sheets: Vec<SettingSheet>,
     /// S1 at the first setting.
@@ -253,7 +255,7 @@ fn fit_problem(
         optimum.evaluations,
         optimum.stop
     ));
-    let (identified, sigma) = identify(&pb, &optimum);
+    let (identified, sigma, condition) = identify(&pb, &optimum);
     log("the fitted valve's data sheet: p-Q curves, stability, S1 ...");
     let v = optimum.model.values;
     let sheets: Vec<SettingSheet> = optimum
@@ -278,6 +280,7 @@ fn fit_problem(
         optimum,
         identified,
         sigma,
+        condition,
         sheets,
         s1,
         reproduced: ok,
@@ -541,6 +544,8 @@ impl Fit {
                 "residual_rms_bar": rms(r),
                 "residual_max_bar": r.iter().fold(0.0f64, |m, x| m.max(x.abs())),
                 "sigma_bar": self.sigma,
+                "condition_number": if self.condition.is_finite() { json!(self.condition) } else { Value::Null },
+                "conditioning": self.conditioning(),
                 "sigma_floor_bar": SIGMA_FLOOR / BAR,
                 "determined_below_relative_standard_error": DETERMINED_RSE,
                 "tolerance": format!("every point within {REPRODUCE_BAR} bar or {} % of its pressure, whichever is larger", 100.0 * REPRODUCE_REL),
@@ -621,6 +626,32 @@ impl Fit {
         })
     }
 
+    /// The conditioning in words.
+    #[must_use]
+    pub fn conditioning(&self) -> String {
+        let inner = self
+            .identified
+            .iter()
+            .filter(|i| i.at_bound.is_none())
+            .count();
+        let det = self.identified.iter().filter(|i| i.determined()).count();
+        let c = self.condition;
+        let how = if !c.is_finite() {
+            "some combination of them the points do not see at all".to_string()
+        } else if c < 1e2 {
+            format!("well conditioned (condition number {c:.1}): the points see each parameter on its own")
+        } else if c < 1e4 {
+            format!("moderately conditioned (condition number {c:.3e}): some parameters move the curve alike")
+        } else {
+            format!("ill-conditioned (condition number {c:.3e}): the points fix only some combinations of them")
+        };
+        format!(
+            "{} point(s), {inner} free parameter(s) off their bounds: {how}; {det} determined (relative standard error below {:.0} %)",
+            self.problem.curve.points.len(),
+            100.0 * DETERMINED_RSE
+        )
+    }
+
     /// The file name of setting `k`'s parameter set.
     #[must_use]
     pub fn ssv_name(&self, k: usize) -> String {
@@ -692,6 +723,7 @@ impl Fit {
                 id.words()
             );
         }
+        let _ = writeln!(s, "  {}", self.conditioning());
         let _ = writeln!(s, "points (bar; residual = model - data):");
         let _ = writeln!(
             s,

@@ -199,3 +199,32 @@ fn a_chattering_fitted_valve_is_flagged() {
     let j = f.to_json();
     assert_eq!(j["datasheet"]["settings"][0]["stable"], false);
 }
+
+/// Five free parameters and p_set on one nearly straight curve: more than it can
+/// determine. The fit still reproduces the points, says which it leaves free,
+/// and every one it calls determined is right.
+#[test]
+fn more_free_parameters_than_the_curve_determines_are_reported_free() {
+    let t = truth();
+    let free = ["xoo", "Ds", "d1", "kx", "dm"];
+    let f = fit(&start(&free), one_curve(&t, P160), &free);
+    assert!(f.reproduced, "{}", f.summary());
+    let left: Vec<&str> = f
+        .identified
+        .iter()
+        .filter(|i| !i.determined())
+        .map(|i| i.name)
+        .collect();
+    assert!(left.len() >= 3, "left free: {left:?}\n{}", f.summary());
+    check_determined(&f, &t, P160, 0.02);
+    let j = f.to_json();
+    for n in &left {
+        assert!(
+            j["left_free"][n]["why"]
+                .as_str()
+                .is_some_and(|w| w.starts_with("left free") || w.starts_with("held")),
+            "{n}: {}",
+            j["left_free"][n]
+        );
+    }
+}
