@@ -62,6 +62,15 @@ impl Curve {
                 "{source}: empty file (expected a header row with Q_lpm,p_bar)"
             ))
         })?;
+        // A spreadsheet's byte-order mark is not part of the first column's name.
+        let header = header.trim_start_matches('\u{feff}');
+        if header.contains(';') && !header.contains(',') {
+            return Err(err(
+                hline,
+                "the columns are separated by ';': write the file with commas (and decimal points)"
+                    .into(),
+            ));
+        }
         let names: Vec<&str> = header
             .split(',')
             .map(|s| s.trim().trim_matches('"'))

@@ -18,6 +18,10 @@ fn the_csv_reader_takes_the_four_columns_in_any_order() {
     assert_eq!(c.points[2].setting, 1);
     assert!((c.points[0].Q - 10.0 * LPM).abs() < 1e-15);
     assert_eq!(c.points[0].line, 3);
+    // Windows line ends and a byte-order mark, as a spreadsheet writes them.
+    let w = Curve::parse("\u{feff}Q_lpm,p_bar\r\n10,101.5\r\n", "w.csv").expect("a curve");
+    assert_eq!(w.points.len(), 1);
+    assert!((w.points[0].p - 101.5 * BAR).abs() < 1e-6);
     // Round trip.
     assert_eq!(
         Curve::parse(&c.to_csv(), "again").expect("a curve"),
@@ -54,6 +58,7 @@ fn bad_files_are_messages_with_their_line() {
         ),
         ("Q_lpm,p_bar,setting_bar\n10,100,0\n", "setting_bar = 0"),
         ("Q_lpm,p_bar\n10,inf\n", "not finite"),
+        ("Q_lpm;p_bar\n10;100\n", "separated by ';'"),
     ] {
         let e = Curve::parse(text, "t.csv").expect_err(text).to_string();
         assert!(e.contains(want), "{text:?}: {e}");
