@@ -5,5 +5,7 @@ from the text alone (not from the Rust code), so that a wrong term in the FMU fa
 - `valve`: the flow laws, areas, forces and the seven derivatives (docs/model.md sections 3-7);
 - `samples`: random states and inputs over the contact regions, signs and near-zero pressure
   differences, at which test_oracle_rhs.py compares the oracle with the FMU;
-- `integrate`: the equations integrated by SciPy's Radau over piecewise-linear inputs (S1, S3).
+- `integrate`: the equations integrated by SciPy's Radau over piecewise-linear inputs (S1, S3);
+- `steady`: steady states on the rising, falling and friction-free branches, and the
+  precompression of a set pressure p_set (catalogue curves for test_calibrate.py).
 """
