@@ -15,7 +15,7 @@
 //! the bounds by projection, a coordinate on a bound whose gradient points out of
 //! the box held there for the step. The Jacobian is by forward differences of
 //! the steady solves (a step of 1e-4 in the coordinate, i.e. 0.01 % of a
-//! log-parameter, which moves a pressure by tens of Pa against a solver
+//! log-parameter, which moves a pressure by tens to thousands of Pa against a solver
 //! precision of 1e-3 Pa).
 //!
 //! Statistics at the optimum: the covariance of the relative parameter changes
