@@ -307,7 +307,7 @@ fn setting_sheet(v: &ParamValues, p_set: f64, yo: f64) -> SettingSheet {
     };
     // The data-sheet engine takes the setting as the pilot balance ky yo / aP0,
     // which gives back this yo.
-    let balance = crate::datasheet::equilibrium::setting_of(&w);
+    let balance = crate::datasheet::equilibrium::pilot_balance(&w);
     let pq: Vec<f64> = PQ_LPM.iter().map(|q| q * LPM).collect();
     let t3: Vec<f64> = T3_LPM.iter().map(|q| q * LPM).collect();
     SettingSheet {
