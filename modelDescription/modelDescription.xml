@@ -524,6 +524,11 @@
       description="Set the pilot precompression directly (yo = yo_screw, p_set and Q_set ignored) instead of solving it from p_set and Q_set">
       <Boolean start="false"/>
     </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="realtime" valueReference="402" causality="parameter" variability="fixed" initial="exact"
+      description="Co-Simulation for real time: each step integrates by fixed internal steps of at most 10 us, none rejected, so a step of a given size always costs the same bounded work (the error is then not controlled by the tolerance)">
+      <Boolean start="false"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -372,7 +372,7 @@ impl Fuzz {
                     };
                     let v = self.rng.pick(&[fmi2False, fmi2True, 7, -1]);
                     status = (api.fmi2SetBoolean)(c, &vr, 1, &v);
-                    let flag = vr == md::VR_steady_init || vr == md::VR_set_by_screw;
+                    let flag = vr == md::VR_steady_init || vr == md::VR_set_by_screw || vr == md::VR_realtime;
                     expect = if !flag || sh.s == S::Done {
                         Expect::Error
                     } else {

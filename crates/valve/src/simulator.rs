@@ -131,7 +131,17 @@ pub struct ValveSim {
     t: f64,
     /// The state at `t`.
     x: State,
+    /// Real-time mode: every call integrates by fixed steps of at most
+    /// [`REALTIME_STEP`], accepted whatever their error (bounded work per call).
+    #[serde(default)]
+    realtime: bool,
 }
+
+/// Largest internal step of the real-time mode [s]: 10 us, a tenth of a 10 kHz
+/// hardware-in-the-loop period, short against the 2 kHz pilot mode (the fastest
+/// mode that carries the pressure) and handled stably by the L-stable Rodas4 for
+/// the faster seat contacts.
+pub const REALTIME_STEP: f64 = 1e-5;
 
 fn options(rtol: f64) -> Result<SolverOptions<N_STATES>, SolverError> {
     if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) {
@@ -176,6 +186,7 @@ impl ValveSim {
             solver,
             t: t0,
             x: x0,
+            realtime: false,
         })
     }
 
@@ -351,6 +362,49 @@ impl ValveSim {
         Ok(())
     }
 
+    /// Real-time mode on or off (see [`REALTIME_STEP`]); the integrator restarts.
+    pub fn set_realtime(&mut self, on: bool) {
+        self.rewind();
+        self.realtime = on;
+        self.solver.restart();
+    }
+
+    /// Whether the real-time mode is on.
+    #[must_use]
+    pub fn realtime(&self) -> bool {
+        self.realtime
+    }
+
+    /// The steps of the real-time mode from `t` to `t_end`: `n = ceil((t_end - t) /
+    /// REALTIME_STEP)` equal steps, each exactly one Jacobian, one factorisation and
+    /// the stages' right-hand sides, none rejected. `at_most` stops after that many
+    /// (one for the FMI 3.0 intermediate updates). Returns whether `t_end` was reached.
+    fn advance_fixed(&mut self, t_end: f64, at_most: u64) -> Result<bool, SolverError> {
+        self.rewind();
+        let ode = ValveOde {
+            params: &self.params,
+            ramp: self.ramp,
+        };
+        // A step of k REALTIME_STEP is k steps, whatever the rounding of the times.
+        let n = ((t_end - self.t) / REALTIME_STEP * (1.0 - 1e-9)).ceil().max(1.0) as u64;
+        let h = (t_end - self.t) / n as f64;
+        for k in 0..n.min(at_most) {
+            // The last step ends on t_end exactly, whatever the rounding of the sum.
+            let step = if k + 1 == n { t_end - self.solver.t() } else { h };
+            if let Err(e) = self.solver.step_fixed(&ode, step) {
+                self.catch_up();
+                return Err(e);
+            }
+            if k + 1 == n {
+                let _ = self.solver.set_state(t_end, *self.solver.y());
+                self.land(t_end);
+                return Ok(true);
+            }
+        }
+        self.catch_up();
+        Ok(false)
+    }
+
     /// Integrate to `t_end`: the integrator steps until it reaches or passes it,
     /// the state at `t_end` is its dense output there (or the step's end). On
     /// error the valve stays at the last accepted step (`t()` tells where). One
@@ -362,6 +416,9 @@ impl ValveSim {
         }
         if t_end == self.t {
             return Ok(());
+        }
+        if self.realtime {
+            return self.advance_fixed(t_end, u64::MAX).map(|_| ());
         }
         let exact = levers::off(levers::STEP_PAST);
         if exact {
@@ -438,6 +495,9 @@ impl ValveSim {
         }
         if t_end == self.t {
             return Ok(true);
+        }
+        if self.realtime {
+            return self.advance_fixed(t_end, 1);
         }
         if exact {
             self.rewind();

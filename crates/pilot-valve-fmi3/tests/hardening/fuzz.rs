@@ -360,7 +360,7 @@ impl Fuzz {
                     };
                     let b = fmi3Boolean(self.rng.pick(&[0u8, 1, 7]));
                     status = (api.fmi3SetBoolean)(c, &vr, 1, &b, 1);
-                    let flag = vr == md::VR_steady_init || vr == md::VR_set_by_screw;
+                    let flag = vr == md::VR_steady_init || vr == md::VR_set_by_screw || vr == md::VR_realtime;
                     expect = if !flag || !matches!(sh.s, S::Inst | S::Init) {
                         Expect::Error
                     } else {

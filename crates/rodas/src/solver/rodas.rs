@@ -479,8 +479,9 @@ impl<const N: usize> Rodas4<N> {
     }
 
     /// One step of exactly `h` from the current point, accepted whatever its error
-    /// (for order tests). Returns the error norm. The step-size proposal is untouched.
-    #[doc(hidden)]
+    /// (order tests; fixed-step integration with bounded work per step: one
+    /// Jacobian, one factorisation, the stages). Returns the error norm. The
+    /// step-size proposal is untouched.
     pub fn step_fixed<S: OdeSystem<N>>(&mut self, sys: &S, h: f64) -> Result<f64, SolverError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(SolverError::InvalidInput(format!("step size {h}")));

@@ -37,6 +37,7 @@ impl FmiModel for Valve {
             slopes: NO_SLOPE,
             steady_init: false,
             set_by_screw: false,
+            realtime: false,
             rtol: md::DEFAULT_TOLERANCE,
             start_time: md::DEFAULT_START_TIME,
             stop_time: None,
@@ -102,6 +103,9 @@ impl FmiModel for Valve {
             Interface::CoSimulation => {
                 let mut sim = ValveSim::with_state(p, self.inputs, self.start_time, x0, self.rtol)
                     .map_err(|e| ModelError::error(format!("cannot start the integrator: {e}")))?;
+                if self.realtime {
+                    sim.set_realtime(true);
+                }
                 if self.slopes != NO_SLOPE {
                     sim.set_input_slopes(self.slopes);
                 }

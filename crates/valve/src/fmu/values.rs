@@ -180,6 +180,7 @@ impl Valve {
         match lookup(vr, VarType::Boolean)? {
             (_, Bound::Flag(0)) => Ok(self.steady_init),
             (_, Bound::Flag(1)) => Ok(self.set_by_screw),
+            (_, Bound::Flag(2)) => Ok(self.realtime),
             (v, _) => Err(ModelError::error(format!("`{}` cannot be read", v.name))),
         }
     }
@@ -205,6 +206,10 @@ impl Valve {
             }
             Bound::Flag(1) => {
                 self.set_by_screw = value;
+                Ok(())
+            }
+            Bound::Flag(2) => {
+                self.realtime = value;
                 Ok(())
             }
             _ => Err(ModelError::error(format!("`{}` cannot be set", v.name))),

@@ -49,6 +49,9 @@ pub struct Valve {
     pub(super) steady_init: bool,
     /// The pilot precompression is `yo_screw`, not solved from `p_set` and `Q_set`.
     pub(super) set_by_screw: bool,
+    /// Co-Simulation by fixed internal steps (bounded work per step).
+    #[serde(default)]
+    pub(super) realtime: bool,
     /// Relative tolerance of the integrator (fmi2SetupExperiment; default: the XML's).
     pub(super) rtol: f64,
     /// fmi2SetupExperiment start time [s].

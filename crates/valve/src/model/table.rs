@@ -82,5 +82,10 @@ pub const FLOW_NAMES: [&str; 7] = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"];
 /// The Boolean parameters and their defaults: `steady_init` starts the run at
 /// the equilibrium for the inputs at the start time instead of the rest state.
 /// `set_by_screw` sets the pilot precompression directly (`yo = yo_screw`)
-/// instead of solving it from `p_set` and `Q_set`.
-pub const FLAGS: [(&str, bool); 2] = [("steady_init", false), ("set_by_screw", false)];
+/// instead of solving it from `p_set` and `Q_set`. `realtime`: Co-Simulation by
+/// fixed internal steps, the same bounded work in every step of a fixed size.
+pub const FLAGS: [(&str, bool); 3] = [
+    ("steady_init", false),
+    ("set_by_screw", false),
+    ("realtime", false),
+];

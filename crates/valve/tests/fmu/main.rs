@@ -184,3 +184,58 @@ fn p_set_tuned_during_the_run_moves_the_relief_pressure() {
         assert!(v.get_real(vr).unwrap() > 0.0);
     }
 }
+
+/// S1 with the inputs held over steps of `h`, `realtime` on or off, at tolerance `rtol`:
+/// `(P at every communication point, the integrator's counters after every call)`.
+fn s1_held(h: f64, realtime: bool, rtol: f64) -> (Vec<f64>, Vec<rodas::solver::Stats>) {
+    let mut v = Valve::new();
+    v.setup_experiment(Some(rtol), 0.0, None).unwrap();
+    v.set_boolean(md::VR_realtime, realtime, Phase::Instantiated).unwrap();
+    v.enter_initialization().unwrap();
+    v.set_real(VR_av, scenario::s1_inputs(0.0).av, Phase::Initialization).unwrap();
+    v.exit_initialization().unwrap();
+    let n = (scenario::S1_END / h).round() as usize;
+    let (mut p, mut stats) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for k in 0..n {
+        let t = k as f64 * h;
+        v.set_real(VR_av, scenario::s1_inputs(t).av, Phase::Running).unwrap();
+        v.do_step(t, h).unwrap();
+        p.push(v.get_real(VR_P).unwrap());
+        stats.push(v.sim().unwrap().stats());
+    }
+    (p, stats)
+}
+
+/// The real-time mode does the same work in every call of a fixed size, none
+/// rejected, whatever the valve does (loading, relieving, the DCV's jumps); and its
+/// S1 stays within 1 bar of the adaptive integration at a tight tolerance.
+#[test]
+fn realtime_steps_cost_the_same_bounded_work_and_stay_within_a_bar() {
+    let h = 1e-4;
+    let (p, stats) = s1_held(h, true, 1e-6);
+    let per_call = |k: usize| {
+        let (a, b) = (if k == 0 { rodas::solver::Stats::default() } else { stats[k - 1] }, stats[k]);
+        (
+            b.steps - a.steps,
+            b.rejected - a.rejected,
+            b.rhs_evals - a.rhs_evals,
+            b.jac_evals - a.jac_evals,
+            b.factorizations - a.factorizations,
+        )
+    };
+    let first = per_call(0);
+    println!("per 1e-4 s call: (steps, rejected, RHS, Jacobians, factorisations) = {first:?}");
+    assert_eq!(first.0, (h / valve::simulator::REALTIME_STEP).round() as u64);
+    assert_eq!(first.1, 0);
+    for k in 0..stats.len() {
+        assert_eq!(per_call(k), first, "call {k} at t = {} s", k as f64 * h);
+    }
+    let (reference, _) = s1_held(h, false, 1e-9);
+    let worst = p
+        .iter()
+        .zip(&reference)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    println!("realtime S1 at 1e-4 s: max |P - P_ref| = {:.4} bar", worst / BAR);
+    assert!(worst < 1.0 * BAR, "max |dP| = {} bar", worst / BAR);
+}
