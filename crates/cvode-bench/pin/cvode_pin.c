@@ -39,6 +39,7 @@ PIN(CVodeReInit, int (*)(void *, double, N_Vector));
 PIN(CVodeSVtolerances, int (*)(void *, double, N_Vector));
 PIN(CVodeSetUserData, int (*)(void *, void *));
 PIN(CVodeSetMaxNumSteps, int (*)(void *, long));
+PIN(CVodeSetMaxOrd, int (*)(void *, int));
 PIN(CVodeSetStopTime, int (*)(void *, double));
 PIN(CVodeSetLinearSolver, int (*)(void *, SUNLinearSolver, SUNMatrix));
 PIN(CVodeSetJacFn, int (*)(void *, jac_t));

@@ -1,6 +1,6 @@
 //! Is a comparison sane? (Not its timing: the machine decides that.)
 
-use crate::compare::Comparison;
+use crate::compare::{label, Comparison, Route};
 use crate::cvode_run::Jacobian;
 
 /// The largest max |dP| [bar] a method may have against the reference and still count as
@@ -34,13 +34,13 @@ pub fn failures(c: &Comparison) -> Vec<String> {
         c.rows
             .iter()
             .filter(|r| r.failure.is_none())
-            .map(|r| (r.jac.label(), r.err)),
+            .map(|r| (label(r.route, r.jac), r.err)),
     );
     for r in &c.rows {
         if let Some(why) = &r.failure {
             f.push(format!(
                 "{name}: {} rtol {:e}: {why}",
-                r.jac.label(),
+                label(r.route, r.jac),
                 r.rtol
             ));
         }
@@ -62,8 +62,41 @@ pub fn failures(c: &Comparison) -> Vec<String> {
             c.cs_err.p
         ));
     }
-    for jac in [Jacobian::DifferenceQuotient, Jacobian::Directional] {
-        let rows: Vec<_> = c.rows.iter().filter(|r| r.jac == jac).collect();
+    if let Some(agree) = c.native_ref_agreement {
+        if !at_most(agree.p * REF_MARGIN, c.cs_err.p) {
+            f.push(format!(
+                "{name}: the native reference differs from the ME one by {:.3e} bar, not {REF_MARGIN} \
+                 times below the CS error {:.3e} bar",
+                agree.p, c.cs_err.p
+            ));
+        }
+        if !c.cs_err_native.finite() {
+            f.push(format!(
+                "{name}: CS against the native reference is not finite"
+            ));
+        }
+    }
+    for r in c.rows.iter().filter(|r| r.failure.is_none()) {
+        if r.stats.steps <= 0 || r.stats.rhs <= 0 {
+            f.push(format!(
+                "{name}: {} rtol {:e}: no steps counted ({:?})",
+                label(r.route, r.jac),
+                r.rtol,
+                r.stats
+            ));
+        }
+    }
+    for (route, jac) in [Route::Me, Route::Native].into_iter().flat_map(|r| {
+        [
+            (r, Jacobian::DifferenceQuotient),
+            (r, Jacobian::Directional),
+        ]
+    }) {
+        let rows: Vec<_> = c
+            .rows
+            .iter()
+            .filter(|r| r.route == route && r.jac == jac)
+            .collect();
         let loose = rows.iter().max_by(|a, b| a.rtol.total_cmp(&b.rtol));
         let tight = rows.iter().min_by(|a, b| a.rtol.total_cmp(&b.rtol));
         let (Some(loose), Some(tight)) = (loose, tight) else {
@@ -72,7 +105,7 @@ pub fn failures(c: &Comparison) -> Vec<String> {
         if !below(tight.err.p, loose.err.p) {
             f.push(format!(
                 "{name}: {} at rtol {:e} (max |dP| {:.3e} bar) is not better than at {:e} ({:.3e} bar)",
-                jac.label(),
+                label(route, jac),
                 tight.rtol,
                 tight.err.p,
                 loose.rtol,
@@ -82,7 +115,7 @@ pub fn failures(c: &Comparison) -> Vec<String> {
         if !at_most(tight.err.p, SANE_BAR) {
             f.push(format!(
                 "{name}: {} at rtol {:e}: max |dP| {:.3e} bar > {SANE_BAR} bar",
-                jac.label(),
+                label(route, jac),
                 tight.rtol,
                 tight.err.p
             ));

@@ -5,6 +5,7 @@
 use crate::clock::{Clock, Elapsed};
 use crate::cvode_run::{self, Jacobian, Options, Stats};
 use crate::fmu::Fmi2;
+use crate::native::{self, NativeNominals};
 use crate::scenario::Scenario;
 use crate::sundials::Cvode;
 use valve::datasheet::BAR;
@@ -16,6 +17,28 @@ pub const REF_RTOL: f64 = 1e-12;
 /// The cross-check of the reference: the FMU's own Co-Simulation at its tightest
 /// tolerance (`valve::simulator::MIN_RTOL`; a tighter request is raised to it).
 pub const CHECK_RTOL: f64 = 1e-9;
+/// The native route's reference: the same CVODE (difference-quotient Jacobian, the same
+/// nominals, restarts) at this rtol (issue 23).
+pub const NATIVE_REF_RTOL: f64 = 1e-11;
+
+/// How CVODE reaches the equations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Route {
+    /// The FMU through its Model Exchange interface (dlopen, fmi2 calls per RHS).
+    Me,
+    /// `valve::model::derivatives` through a Rust callback (no FMI).
+    Native,
+}
+
+/// A row's method name.
+#[must_use]
+pub fn label(route: Route, jac: Jacobian) -> &'static str {
+    match (route, jac) {
+        (Route::Me, j) => j.label(),
+        (Route::Native, Jacobian::DifferenceQuotient) => "native DQ Jacobian",
+        (Route::Native, Jacobian::Directional) => "native exact Jacobian",
+    }
+}
 
 /// Largest absolute differences over the grid of `P`, `P1`, `P2` [bar].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -76,6 +99,7 @@ impl Errors {
 /// One CVODE run of the sweep.
 #[derive(Clone, Debug)]
 pub struct CvRow {
+    pub route: Route,
     pub jac: Jacobian,
     pub rtol: f64,
     pub time: Elapsed,
@@ -96,17 +120,80 @@ pub struct Comparison {
     /// The CS run's integrator counters (None: the valve crate could not run it).
     pub cs_counters: Option<crate::cs::Counters>,
     pub rows: Vec<CvRow>,
+    /// The native reference against the ME one (None: no native route).
+    pub native_ref_agreement: Option<Errors>,
+    /// The CS run against the native reference.
+    pub cs_err_native: Errors,
 }
+
+/// CVODE's cost read off its work-precision curve at an error.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interpolated {
+    /// The rtol, time and steps read off the fitted work-precision line at the error.
+    pub rtol: f64,
+    pub time: f64,
+    pub steps: f64,
+    /// Sweep runs in the fit.
+    pub points: usize,
+}
+
+/// The sweep runs whose max |dP| is within this factor of the CS error (either side) make
+/// the fit of [`Comparison::interpolated`].
+pub const FIT_WINDOW: f64 = 10.0;
 
 impl Comparison {
     /// The fastest CVODE run by `clock` with `jac` (either if None) whose max |dP| is at
     /// most the CS run's.
     #[must_use]
-    pub fn matched(&self, jac: Option<Jacobian>, clock: Clock) -> Option<&CvRow> {
+    pub fn matched(&self, route: Route, jac: Option<Jacobian>, clock: Clock) -> Option<&CvRow> {
+        let target = self.target(route);
         self.rows
             .iter()
-            .filter(|r| jac.is_none_or(|j| r.jac == j) && r.err.p <= self.cs_err.p)
+            .filter(|r| r.route == route && jac.is_none_or(|j| r.jac == j) && r.err.p <= target)
             .min_by(|a, b| a.time.of(clock).total_cmp(&b.time.of(clock)))
+    }
+
+    /// The CS error the route's rows are matched to (each scored against its own reference).
+    #[must_use]
+    pub fn target(&self, route: Route) -> f64 {
+        match route {
+            Route::Me => self.cs_err.p,
+            Route::Native => self.cs_err_native.p,
+        }
+    }
+
+    /// CVODE's cost at exactly the CS error on the `(route, jac)` curve. CVODE's max |dP|
+    /// scatters by up to 4x between neighbouring rtols (which step lands where in the peak
+    /// after the DCV closes), so not the two neighbours that bracket the error: a
+    /// least-squares line of log(time), log(rtol) and log(steps) against log(error)
+    /// through every sweep run within [`FIT_WINDOW`] of the CS error either side, read at
+    /// it. None unless runs on both sides of it are in the window.
+    #[must_use]
+    pub fn interpolated(&self, route: Route, jac: Jacobian, clock: Clock) -> Option<Interpolated> {
+        let target = self.target(route);
+        let rows: Vec<&CvRow> = self
+            .rows
+            .iter()
+            .filter(|r| r.route == route && r.jac == jac && r.failure.is_none())
+            .filter(|r| r.err.p > 0.0 && (r.err.p / target).ln().abs() <= FIT_WINDOW.ln())
+            .collect();
+        if !(rows.iter().any(|r| r.err.p > target) && rows.iter().any(|r| r.err.p <= target)) {
+            return None;
+        }
+        let xs: Vec<f64> = rows.iter().map(|r| r.err.p.ln()).collect();
+        let fit = |ys: Vec<f64>| {
+            let n = xs.len() as f64;
+            let (mx, my) = (xs.iter().sum::<f64>() / n, ys.iter().sum::<f64>() / n);
+            let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
+            let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
+            (my + sxy / sxx * (target.ln() - mx)).exp()
+        };
+        Some(Interpolated {
+            rtol: fit(rows.iter().map(|r| r.rtol.ln()).collect()),
+            time: fit(rows.iter().map(|r| r.time.of(clock).ln()).collect()),
+            steps: fit(rows.iter().map(|r| (r.stats.steps as f64).ln()).collect()),
+            points: rows.len(),
+        })
     }
 }
 
@@ -120,6 +207,12 @@ pub struct Setup<'a> {
     pub runs: usize,
     pub rtols: &'a [f64],
     pub opts: Options,
+    /// The ME route (off: only CS and the native route, for measuring the FMU's integrator).
+    pub me: bool,
+    /// The native route's nominals (None: no native route).
+    pub native: Option<NativeNominals>,
+    /// The native route steps past the communication points (stop time at input jumps only).
+    pub native_past: bool,
 }
 
 /// The smallest times (each clock) of `runs` runs of `f` (each returns its times first) and the last
@@ -171,32 +264,74 @@ pub fn compare(s: &Setup, sc: &Scenario) -> Result<Comparison, String> {
     .map_err(|e| format!("{}: CS: {e}", sc.name))?;
     let cs_err = Errors::between(&traj, &reference);
     let cs_counters = crate::cs::crate_counters(sc, &traj);
+    let mut native_ref = Vec::new();
+    let (native_ref_agreement, cs_err_native) = match s.native {
+        Some(nom) => {
+            native::run(
+                s.cv,
+                sc,
+                NATIVE_REF_RTOL,
+                Jacobian::DifferenceQuotient,
+                nom,
+                s.native_past,
+                &mut native_ref,
+            )
+            .map_err(|e| format!("{}: native reference: {e}", sc.name))?;
+            // traj holds the CS run at the default tolerance
+            let e = Errors::between(&traj, &native_ref);
+            (Some(Errors::between(&native_ref, &reference)), e)
+        }
+        None => (None, Errors::nan()),
+    };
     let mut rows = Vec::new();
-    for jac in [Jacobian::DifferenceQuotient, Jacobian::Directional] {
-        for &rtol in s.rtols {
-            // A failed run is a row (and a failed check), not the end of the scenario.
-            let row = match best(s.runs, || cvode(rtol, jac, &mut traj)) {
-                Ok((time, stats)) => CvRow {
-                    jac,
-                    rtol,
-                    time,
-                    stats,
-                    err: Errors::between(&traj, &reference),
-                    failure: None,
-                },
-                Err(e) => CvRow {
-                    jac,
-                    rtol,
-                    time: Elapsed {
-                        wall: f64::NAN,
-                        cpu: f64::NAN,
+    let mut routes = Vec::new();
+    if s.me {
+        routes.push(Route::Me);
+    }
+    if s.native.is_some() {
+        routes.push(Route::Native);
+    }
+    for route in routes {
+        for jac in [Jacobian::DifferenceQuotient, Jacobian::Directional] {
+            for &rtol in s.rtols {
+                let (scored, run) = match route {
+                    Route::Me => (&reference, best(s.runs, || cvode(rtol, jac, &mut traj))),
+                    Route::Native => {
+                        let nom = s.native.unwrap_or(NativeNominals::Peer);
+                        (
+                            &native_ref,
+                            best(s.runs, || {
+                                native::run(s.cv, sc, rtol, jac, nom, s.native_past, &mut traj)
+                            }),
+                        )
+                    }
+                };
+                // A failed run is a row (and a failed check), not the end of the scenario.
+                let row = match run {
+                    Ok((time, stats)) => CvRow {
+                        route,
+                        jac,
+                        rtol,
+                        time,
+                        stats,
+                        err: Errors::between(&traj, scored),
+                        failure: None,
                     },
-                    stats: Stats::default(),
-                    err: Errors::nan(),
-                    failure: Some(e),
-                },
-            };
-            rows.push(row);
+                    Err(e) => CvRow {
+                        route,
+                        jac,
+                        rtol,
+                        time: Elapsed {
+                            wall: f64::NAN,
+                            cpu: f64::NAN,
+                        },
+                        stats: Stats::default(),
+                        err: Errors::nan(),
+                        failure: Some(e),
+                    },
+                };
+                rows.push(row);
+            }
         }
     }
     Ok(Comparison {
@@ -206,6 +341,8 @@ pub fn compare(s: &Setup, sc: &Scenario) -> Result<Comparison, String> {
         cs_err,
         cs_counters,
         rows,
+        native_ref_agreement,
+        cs_err_native,
     })
 }
 

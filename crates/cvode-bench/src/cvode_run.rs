@@ -146,14 +146,29 @@ unsafe extern "C" fn jacobian(
 }
 
 /// CVODE's objects, freed on drop (also on an early error return).
-struct Objects<'a> {
+pub(crate) struct Objects<'a> {
     cv: &'a Cvode,
-    ctx: SUNContext,
-    y: N_Vector,
-    atol: N_Vector,
-    a: SUNMatrix,
-    ls: SUNLinearSolver,
-    mem: *mut c_void,
+    pub ctx: SUNContext,
+    pub y: N_Vector,
+    pub atol: N_Vector,
+    pub a: SUNMatrix,
+    pub ls: SUNLinearSolver,
+    pub mem: *mut c_void,
+}
+
+impl<'a> Objects<'a> {
+    /// None created yet.
+    pub(crate) fn new(cv: &'a Cvode) -> Self {
+        Objects {
+            cv,
+            ctx: std::ptr::null_mut(),
+            y: std::ptr::null_mut(),
+            atol: std::ptr::null_mut(),
+            a: std::ptr::null_mut(),
+            ls: std::ptr::null_mut(),
+            mem: std::ptr::null_mut(),
+        }
+    }
 }
 
 impl Drop for Objects<'_> {
@@ -183,7 +198,7 @@ impl Drop for Objects<'_> {
     }
 }
 
-fn ok(r: c_int, what: &str) -> Result<(), String> {
+pub(crate) fn ok(r: c_int, what: &str) -> Result<(), String> {
     if r >= 0 {
         Ok(())
     } else {
@@ -192,7 +207,7 @@ fn ok(r: c_int, what: &str) -> Result<(), String> {
 }
 
 /// Adds CVODE's counters since the last (re)initialisation to `s`.
-unsafe fn add_stats(cv: &Cvode, mem: *mut c_void, s: &mut Stats) {
+pub(crate) unsafe fn add_stats(cv: &Cvode, mem: *mut c_void, s: &mut Stats) {
     let get = |f: unsafe extern "C" fn(*mut c_void, *mut c_long) -> c_int| {
         let mut n: c_long = 0;
         f(mem, &mut n);
@@ -217,15 +232,7 @@ pub fn run(
 ) -> Result<(Elapsed, Stats), String> {
     let inst = Instance::new(api, fmi2Type::fmi2ModelExchange, sc, None)?;
     let c = inst.c;
-    let mut o = Objects {
-        cv,
-        ctx: std::ptr::null_mut(),
-        y: std::ptr::null_mut(),
-        atol: std::ptr::null_mut(),
-        a: std::ptr::null_mut(),
-        ls: std::ptr::null_mut(),
-        mem: std::ptr::null_mut(),
-    };
+    let mut o = Objects::new(cv);
     let user = UserData {
         api,
         c,

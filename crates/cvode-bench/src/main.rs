@@ -9,18 +9,21 @@ mod compare;
 mod cs;
 mod cvode_run;
 mod fmu;
+mod native;
 mod report;
 mod scenario;
 mod sundials;
 
 use clock::Clock;
 use cvode_run::{Nominals, Options};
+use native::NativeNominals;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 const USAGE: &str = "\
 usage: cvode_bench [--quick] [--runs N] [--fmu LIB] [--cvode LIB] [--nominals xml|integrator]
                    [--no-restart] [--clock cpu|wall] [--scenario NAME] [--tables]
+                   [--native peer|integrator|off] [--native-stop-each] [--no-me] [--rtols R,R,..]
 
 Times the valve FMU (LIB: its binaries/linux64/pilot_valve.so, default the
 libpilot_valve.so beside this executable: cargo build --release -p pilot_valve)
@@ -28,7 +31,10 @@ through Co-Simulation at its default tolerance and through Model Exchange
 integrated by SUNDIALS CVODE (BDF, dense; its difference-quotient Jacobian and
 the FMU's directional derivatives) over a sweep of rtol, on S1 and the
 data-sheet scenarios (S1 at 50, 200, 315 bar; S3), inputs held over 1 ms steps;
-scores all against CVODE at rtol 1e-12 and prints the ratio at matched accuracy.
+and CVODE integrating the valve's equations natively (valve::model through a
+Rust callback, no FMI: the peer of FMUs that call their own CVODE); scores the
+ME runs against CVODE at rtol 1e-12 (ME), the native ones against native CVODE
+at rtol 1e-11 (DQ Jacobian), and prints the ratios at matched accuracy.
 
   --quick      0.2 s of S1 and of S1 at 315 bar, rtol 1e-4, 1e-6, 1e-8, one run
                each: checks that it works and that the numbers are sane
@@ -43,7 +49,17 @@ scores all against CVODE at rtol 1e-12 and prints the ratio at matched accuracy.
                (default) the thread's CPU time, which other processes on the
                cores do not inflate, or wall; the tables print both
   --scenario NAME  only this one: S1, \"S1 50 bar\", \"S1 200 bar\", \"S1 315 bar\", S3
-  --tables     print every scenario's table (default: S1's and the summary)";
+  --tables     print every scenario's table (default: S1's and the summary)
+  --native     the native route's nominals: peer (default) the issue's
+               [1e5 1e5 1e5 1e-4 0.9 1e-4 0.4] by state name, integrator the FMU's
+               own (valve::simulator::NOMINAL), off: no native route
+  --native-stop-each  the native route's steps end on every communication
+               point (stop time), like the ME route (default: no stop time, its
+               steps go past the points, which it interpolates, and it restarts at
+               an input jump from the interpolated state, as the FMU's CS does)
+  --no-me      no ME route (CS against native CVODE only)
+  --rtols LIST the sweep's rtols, comma-separated (default 1e-4 to 1e-10 in
+               half decades; --quick: 1e-4,1e-6,1e-8)";
 
 struct Args {
     quick: bool,
@@ -55,6 +71,10 @@ struct Args {
     only: Option<String>,
     restart: bool,
     clock: Clock,
+    native: Option<NativeNominals>,
+    me: bool,
+    rtols: Option<Vec<f64>>,
+    native_past: bool,
 }
 
 fn parse() -> Result<Args, String> {
@@ -68,6 +88,10 @@ fn parse() -> Result<Args, String> {
         only: None,
         restart: true,
         clock: Clock::Cpu,
+        native: Some(NativeNominals::Peer),
+        me: true,
+        rtols: None,
+        native_past: true,
     };
     let mut it = std::env::args().skip(1);
     while let Some(arg) = it.next() {
@@ -76,6 +100,24 @@ fn parse() -> Result<Args, String> {
             "--quick" => a.quick = true,
             "--tables" => a.tables = true,
             "--no-restart" => a.restart = false,
+            "--no-me" => a.me = false,
+            "--native-stop-each" => a.native_past = false,
+            "--native" => {
+                a.native = match value("peer, integrator or off")?.as_str() {
+                    "peer" => Some(NativeNominals::Peer),
+                    "integrator" => Some(NativeNominals::Integrator),
+                    "off" => None,
+                    v => return Err(format!("--native {v}: peer, integrator or off")),
+                }
+            }
+            "--rtols" => {
+                let v = value("a list")?;
+                let r: Option<Vec<f64>> = v
+                    .split(',')
+                    .map(|x| x.trim().parse().ok().filter(|r: &f64| *r > 0.0 && *r < 1.0))
+                    .collect();
+                a.rtols = Some(r.filter(|r| !r.is_empty()).ok_or(format!("--rtols {v}"))?);
+            }
             "--clock" => {
                 a.clock = match value("cpu or wall")?.as_str() {
                     "cpu" => Clock::Cpu,
@@ -150,6 +192,11 @@ fn main() -> ExitCode {
             .collect();
         (scenario::FULL_END, sweep, args.runs.unwrap_or(5))
     };
+    let rtols = args.rtols.clone().unwrap_or(rtols);
+    if !args.me && args.native.is_none() {
+        eprintln!("--no-me with --native off: nothing to compare\n{USAGE}");
+        return ExitCode::from(2);
+    }
     let mut scenarios = scenario::all(t_end);
     if args.quick {
         scenarios.retain(|s| s.name == "S1" || s.name == "S1 315 bar");
@@ -176,6 +223,12 @@ fn main() -> ExitCode {
         },
         load_average()
     );
+    if let Some(n) = args.native {
+        println!(
+            "native route: CVODE BDF max order 5, dense, on valve::model, atol = rtol * {}",
+            n.label()
+        );
+    }
     let setup = compare::Setup {
         cv: &cv,
         api: &api,
@@ -185,6 +238,9 @@ fn main() -> ExitCode {
             nominals: args.nominals,
             restart: args.restart,
         },
+        me: args.me,
+        native: args.native,
+        native_past: args.native_past,
     };
     let mut done = Vec::new();
     let mut failed = Vec::new();

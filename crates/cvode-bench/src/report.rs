@@ -2,7 +2,7 @@
 //! per scenario with the ratio at matched accuracy.
 
 use crate::clock::Clock;
-use crate::compare::{Comparison, CvRow, CHECK_RTOL, REF_RTOL};
+use crate::compare::{label, Comparison, CvRow, Route, CHECK_RTOL, NATIVE_REF_RTOL, REF_RTOL};
 use crate::cs::Counters;
 use crate::cvode_run::Jacobian;
 
@@ -35,8 +35,16 @@ pub fn table(c: &Comparison, runs: usize, clock: Clock) {
          max |dP| {:.2e}, |dP1| {:.2e}, |dP2| {:.2e} bar",
         c.ref_agreement.p, c.ref_agreement.p1, c.ref_agreement.p2
     );
+    if let Some(a) = c.native_ref_agreement {
+        println!(
+            "  native reference CVODE rtol {NATIVE_REF_RTOL:e} (DQ Jacobian) differs from the ME one by \
+             max |dP| {:.2e}, |dP1| {:.2e}, |dP2| {:.2e} bar; CS (default) against it: max |dP| {:.2e} bar \
+             (native rows are scored against it, ME rows against the ME reference)",
+            a.p, a.p1, a.p2, c.cs_err_native.p
+        );
+    }
     println!(
-        "  {:<20} {:>7} {:>8} {:>8} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9} {:>6} {:>9} {:>9}",
+        "  {:<21} {:>7} {:>8} {:>8} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9} {:>6} {:>9} {:>9}",
         "method",
         "rtol",
         "wall ms",
@@ -52,7 +60,7 @@ pub fn table(c: &Comparison, runs: usize, clock: Clock) {
         "|dP2|"
     );
     println!(
-        "  {:<20} {:>7} {:>8.3} {:>8.3} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9.2e} {:>6.3} {:>9.2e} {:>9.2e}",
+        "  {:<21} {:>7} {:>8.3} {:>8.3} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9.2e} {:>6.3} {:>9.2e} {:>9.2e}",
         "CS (FMU default)",
         "default",
         c.cs_time.wall * 1e3,
@@ -67,20 +75,30 @@ pub fn table(c: &Comparison, runs: usize, clock: Clock) {
         c.cs_err.p1,
         c.cs_err.p2
     );
-    let best = c.matched(None, clock).map(|r| (r.jac, r.rtol));
+    let best: Vec<_> = [Route::Me, Route::Native]
+        .iter()
+        .filter_map(|&route| {
+            c.matched(route, None, clock)
+                .map(|r| (r.route, r.jac, r.rtol))
+        })
+        .collect();
     for r in &c.rows {
         if let Some(why) = &r.failure {
-            println!("  {:<20} {:>7.0e} failed: {why}", r.jac.label(), r.rtol);
+            println!(
+                "  {:<21} {:>7.0e} failed: {why}",
+                label(r.route, r.jac),
+                r.rtol
+            );
             continue;
         }
-        let mark = if best == Some((r.jac, r.rtol)) {
+        let mark = if best.contains(&(r.route, r.jac, r.rtol)) {
             " <= matched"
         } else {
             ""
         };
         println!(
-            "  {:<20} {:>7.0e} {:>8.3} {:>8.3} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9.2e} {:>6.3} {:>9.2e} {:>9.2e}{mark}",
-            r.jac.label(),
+            "  {:<21} {:>7.0e} {:>8.3} {:>8.3} {:>6} {:>6} {:>5} {:>5} {:>4} {:>9.2e} {:>6.3} {:>9.2e} {:>9.2e}{mark}",
+            label(r.route, r.jac),
             r.rtol,
             r.time.wall * 1e3,
             r.time.cpu * 1e3,
@@ -109,8 +127,8 @@ pub fn table(c: &Comparison, runs: usize, clock: Clock) {
     }
 }
 
-fn matched_cell(c: &Comparison, jac: Option<Jacobian>, clock: Clock) -> String {
-    match c.matched(jac, clock) {
+fn matched_cell(c: &Comparison, route: Route, jac: Option<Jacobian>, clock: Clock) -> String {
+    match c.matched(route, jac, clock) {
         Some(CvRow { rtol, time, .. }) => {
             let t = time.of(clock);
             format!(
@@ -123,25 +141,83 @@ fn matched_cell(c: &Comparison, jac: Option<Jacobian>, clock: Clock) -> String {
     }
 }
 
-/// One row per scenario: CS time and error, the fastest CVODE run (each Jacobian) at
-/// least as accurate in P, its rtol, time and the ratio CVODE time / CS time.
+fn interpolated_cell(c: &Comparison, route: Route, jac: Jacobian, clock: Clock) -> String {
+    match c.interpolated(route, jac, clock) {
+        Some(i) => format!(
+            "{:>2} {:>7.1e} {:>6.0} {:>7.2} {:>6.1}x",
+            i.points,
+            i.rtol,
+            i.steps,
+            i.time * 1e3,
+            i.time / c.cs_time.of(clock)
+        ),
+        None => format!("{:>32}", "not bracketed"),
+    }
+}
+
+/// Per scenario: CS time and error; per route and Jacobian CVODE's cost at the CS error read
+/// off its work-precision curve (interpolated), and the fastest sweep run at least as
+/// accurate (nearest grid rtol); the ratios CVODE time / CS time.
 pub fn summary(cs: &[Comparison], clock: Clock) {
     println!(
-        "\nAt matched accuracy: the fastest CVODE run (best-of-N {} time) whose max |dP| <= the CS run's",
-        clock_name(clock)
+        "\nAt matched accuracy ({} time, best of N): CVODE's cost at the CS run's max |dP|, \
+         read off its work-precision curve (a least-squares line in log-log through the sweep runs \
+         within {}x of it either side: runs fitted, rtol, steps, ms, CVODE/CS), and the fastest sweep run at least as accurate",
+        clock_name(clock),
+        crate::compare::FIT_WINDOW
     );
-    println!(
-        "  {:<12} {:>7} {:>9} | {:>22} | {:>22}",
-        "scenario", "CS ms", "CS |dP|", "DQ Jacobian: rtol ms x", "FMU Jacobian: rtol ms x"
-    );
-    for c in cs {
+    let native = cs
+        .iter()
+        .any(|c| c.rows.iter().any(|r| r.route == Route::Native));
+    let me = cs
+        .iter()
+        .any(|c| c.rows.iter().any(|r| r.route == Route::Me));
+    if native {
+        println!("  native CVODE (valve::model through a Rust callback, no FMI), scored against its own rtol {NATIVE_REF_RTOL:e} reference:");
         println!(
-            "  {:<12} {:>7.3} {:>9.2e} | {} | {}",
-            c.scenario.name,
-            c.cs_time.of(clock) * 1e3,
-            c.cs_err.p,
-            matched_cell(c, Some(Jacobian::DifferenceQuotient), clock),
-            matched_cell(c, Some(Jacobian::Directional), clock)
+            "  {:<12} {:>7} {:>9} | {:>32} | {:>22} | {:>32}",
+            "scenario",
+            "CS ms",
+            "CS |dP|",
+            "DQ Jac: interpolated",
+            "DQ Jac: nearest grid",
+            "exact Jac: interpolated"
         );
+        for c in cs {
+            println!(
+                "  {:<12} {:>7.3} {:>9.2e} | {} | {} | {}",
+                c.scenario.name,
+                c.cs_time.of(clock) * 1e3,
+                c.cs_err_native.p,
+                interpolated_cell(c, Route::Native, Jacobian::DifferenceQuotient, clock),
+                matched_cell(c, Route::Native, Some(Jacobian::DifferenceQuotient), clock),
+                interpolated_cell(c, Route::Native, Jacobian::Directional, clock),
+            );
+        }
+    }
+    if me {
+        println!("  CVODE on the FMU's Model Exchange (fmi2 calls per RHS), scored against the rtol {REF_RTOL:e} ME reference:");
+        println!(
+            "  {:<12} {:>7} {:>9} | {:>32} | {:>22} | {:>32} | {:>22}",
+            "scenario",
+            "CS ms",
+            "CS |dP|",
+            "DQ Jac: interpolated",
+            "DQ Jac: nearest grid",
+            "FMU Jac: interpolated",
+            "FMU Jac: nearest grid"
+        );
+        for c in cs {
+            println!(
+                "  {:<12} {:>7.3} {:>9.2e} | {} | {} | {} | {}",
+                c.scenario.name,
+                c.cs_time.of(clock) * 1e3,
+                c.cs_err.p,
+                interpolated_cell(c, Route::Me, Jacobian::DifferenceQuotient, clock),
+                matched_cell(c, Route::Me, Some(Jacobian::DifferenceQuotient), clock),
+                interpolated_cell(c, Route::Me, Jacobian::Directional, clock),
+                matched_cell(c, Route::Me, Some(Jacobian::Directional), clock)
+            );
+        }
     }
 }

@@ -63,6 +63,7 @@ pub struct Cvode {
     pub CVodeSVtolerances: unsafe extern "C" fn(*mut c_void, Real, N_Vector) -> c_int,
     pub CVodeSetUserData: unsafe extern "C" fn(*mut c_void, *mut c_void) -> c_int,
     pub CVodeSetMaxNumSteps: unsafe extern "C" fn(*mut c_void, c_long) -> c_int,
+    pub CVodeSetMaxOrd: unsafe extern "C" fn(*mut c_void, c_int) -> c_int,
     pub CVodeSetStopTime: unsafe extern "C" fn(*mut c_void, Real) -> c_int,
     pub CVodeSetLinearSolver:
         unsafe extern "C" fn(*mut c_void, SUNLinearSolver, SUNMatrix) -> c_int,
@@ -112,6 +113,7 @@ impl Cvode {
                 CVodeSVtolerances: sym!(CVodeSVtolerances),
                 CVodeSetUserData: sym!(CVodeSetUserData),
                 CVodeSetMaxNumSteps: sym!(CVodeSetMaxNumSteps),
+                CVodeSetMaxOrd: sym!(CVodeSetMaxOrd),
                 CVodeSetStopTime: sym!(CVodeSetStopTime),
                 CVodeSetLinearSolver: sym!(CVodeSetLinearSolver),
                 CVodeSetJacFn: sym!(CVodeSetJacFn),
