@@ -4,7 +4,7 @@
 
 use crate::model::{self, idx, Inputs, Outputs, Params, State, N_STATES};
 use nalgebra::{SMatrix, SVector};
-use rodas::solver::{levers, OdeSystem, Rodas4, SolverError, SolverOptions, Stats};
+use rodas::solver::{levers, Method, OdeSystem, Rodas4, SolverError, SolverOptions, Stats};
 use serde::{Deserialize, Serialize};
 use std::ops::ControlFlow;
 
@@ -142,6 +142,15 @@ fn options(rtol: f64) -> Result<SolverOptions<N_STATES>, SolverError> {
     let rtol = rtol.max(MIN_RTOL);
     let mut opts = SolverOptions::new(SVector::from(NOMINAL) * rtol);
     opts.rtol = rtol;
+    // Rodas4; Rodas5P (`levers::RODAS4` off, a `levers` build) takes 18 % fewer steps on
+    // S1 held at 1 ms and halves max |dP| at the same tolerance, but each step costs about
+    // a quarter more: at matched accuracy against native CVODE 3-7 % better, within the
+    // run-to-run spread, and P1/P2 less accurate at 50 bar (README, Performance)
+    opts.method = if levers::off(levers::RODAS4) {
+        Method::Rodas5P
+    } else {
+        Method::Rodas4
+    };
     Ok(opts)
 }
 

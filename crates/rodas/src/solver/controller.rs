@@ -16,10 +16,15 @@ const FIRST_REJECT: f64 = 0.1;
 /// Step reduction after a non-finite or singular step.
 pub(crate) const NONFINITE_REJECT: f64 = 0.25;
 
-/// `err^(1/4)`, the error exponent of the 3rd-order embedded estimate.
+/// `err^(1/4)` (the 3rd-order embedded estimate of Rodas4) or `err^(1/5)` (the
+/// 4th-order one of Rodas5P).
 #[inline]
-fn quartic_root(x: f64) -> f64 {
-    x.sqrt().sqrt()
+fn root(x: f64, fifth: bool) -> f64 {
+    if fifth {
+        x.powf(0.2)
+    } else {
+        x.sqrt().sqrt()
+    }
 }
 
 /// Controller memory.
@@ -37,6 +42,8 @@ pub(crate) struct Controller {
     rejected: bool,
     /// No step accepted since construction or `restart`.
     first: bool,
+    /// The error scales as `h^5` (Rodas5P), not `h^4`.
+    fifth: bool,
 }
 
 impl Default for Controller {
@@ -48,24 +55,41 @@ impl Default for Controller {
             err_raw: f64::INFINITY,
             rejected: false,
             first: true,
+            fifth: false,
         }
     }
 }
 
 impl Controller {
+    /// A controller for an error estimate of order `h^exponent` (4 or 5).
+    pub(crate) fn for_exponent(exponent: u32) -> Self {
+        Self {
+            fifth: exponent == 5,
+            ..Self::default()
+        }
+    }
+
     /// Forget the history (input jump).
     #[inline]
     pub(crate) fn reset(&mut self) {
-        *self = Self::default();
+        *self = Self {
+            fifth: self.fifth,
+            ..Self::default()
+        };
+    }
+
+    #[inline]
+    fn root(&self, x: f64) -> f64 {
+        root(x, self.fifth)
     }
 
     /// Step `h` was accepted with error norm `err <= 1`: the next step size.
     #[inline]
     #[must_use]
     pub(crate) fn accept(&mut self, h: f64, err: f64) -> f64 {
-        let mut fac = (quartic_root(err) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
+        let mut fac = (self.root(err) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
         if self.h_acc > 0.0 {
-            let gus = (self.h_acc / h) * quartic_root(err * err / self.err_acc) / SAFE;
+            let gus = (self.h_acc / h) * self.root(err * err / self.err_acc) / SAFE;
             fac = fac.max(gus.clamp(FAC_GROW, FAC_SHRINK));
         }
         let mut h_new = h / fac;
@@ -92,7 +116,7 @@ impl Controller {
         let mut h_new = if err < ERR_FLOOR {
             h_natural
         } else {
-            let predicted = h / (quartic_root(err) / SAFE);
+            let predicted = h / (self.root(err) / SAFE);
             predicted.max(h / FAC_SHRINK).min(h_natural)
         };
         if self.rejected {
@@ -105,13 +129,14 @@ impl Controller {
     }
 
     /// The largest step predicted to have an error norm of at most `err`, from the
-    /// last accepted step, full or landing (`err ~ h^4` for the 3rd-order estimate):
+    /// last accepted step, full or landing (`err ~ h^4` for the 3rd-order estimate,
+    /// `h^5` for the 4th-order one):
     /// 0 without history (after a restart) or after a rejection.
     #[inline]
     #[must_use]
     pub(crate) fn step_for_error(&self, err: f64) -> f64 {
         if self.h_raw > 0.0 && !self.rejected {
-            let r = quartic_root(err / self.err_raw);
+            let r = self.root(err / self.err_raw);
             if r.is_nan() {
                 0.0
             } else {
@@ -130,7 +155,7 @@ impl Controller {
         if self.first {
             h * FIRST_REJECT
         } else {
-            h / (quartic_root(err) / SAFE).clamp(FAC_GROW, FAC_SHRINK)
+            h / (self.root(err) / SAFE).clamp(FAC_GROW, FAC_SHRINK)
         }
     }
 

@@ -10,6 +10,9 @@ pub const LAZY_DENSE: u32 = 2;
 /// A step past a dense grid of targets may be shortened to the size whose
 /// predicted error is small (else only the natural step goes past).
 pub const SHORTENED_PAST: u32 = 4;
+/// The valve simulator integrates with Rodas4 (off: with Rodas5P, for measuring the
+/// two side by side; issue 23 measured Rodas5P and kept Rodas4).
+pub const RODAS4: u32 = 8;
 
 /// Not yet read from the environment.
 #[cfg(feature = "levers")]

@@ -20,6 +20,7 @@ mod inverse;
 pub mod levers;
 mod rodas;
 pub mod tableau;
+pub mod tableau5p;
 pub use rodas::Rodas4;
 
 /// A system `dy/dt = f(t, y)` of `N` equations with an exact Jacobian.
@@ -49,6 +50,30 @@ pub trait OdeSystem<const N: usize> {
     const KINEMATIC: &'static [(usize, usize)] = &[];
 }
 
+/// Which Rosenbrock method [`Rodas4`] steps with (both stiffly accurate, L-stable, with
+/// an embedded error estimate and dense output; the same step-size control).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Method {
+    /// Rodas4 (Hairer & Wanner): 6 stages, order 4, embedded 3, dense output 3.
+    #[default]
+    Rodas4,
+    /// Rodas5P (Steinebach 2023, [`tableau5p`]): 8 stages, order 5, embedded 4, dense
+    /// output 4: one Jacobian and 7 more `f` per step.
+    Rodas5P,
+}
+
+impl Method {
+    /// The order of the embedded solution plus one: the error estimate scales with
+    /// `h` to this power.
+    #[must_use]
+    pub const fn error_exponent(self) -> u32 {
+        match self {
+            Method::Rodas4 => 4,
+            Method::Rodas5P => 5,
+        }
+    }
+}
+
 /// Integrator settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SolverOptions<const N: usize> {
@@ -63,10 +88,13 @@ pub struct SolverOptions<const N: usize> {
     /// Most steps (accepted + rejected) in one `advance_to` call before
     /// [`SolverError::TooManySteps`].
     pub max_steps: u64,
+    /// The method (default Rodas4).
+    pub method: Method,
 }
 
 impl<const N: usize> SolverOptions<N> {
-    /// Defaults: rtol 1e-6, the given atol, h_min 1e-14 s, h_max infinite, 500,000 steps.
+    /// Defaults: rtol 1e-6, the given atol, h_min 1e-14 s, h_max infinite, 500,000 steps,
+    /// Rodas4.
     #[must_use]
     pub fn new(atol: SVector<f64, N>) -> Self {
         Self {
@@ -75,6 +103,7 @@ impl<const N: usize> SolverOptions<N> {
             h_min: 1e-14,
             h_max: f64::INFINITY,
             max_steps: 500_000,
+            method: Method::Rodas4,
         }
     }
 

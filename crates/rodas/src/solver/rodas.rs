@@ -20,7 +20,8 @@
 use super::controller::Controller;
 use super::inverse::{Inverse, PlanOf};
 use super::tableau::*;
-use super::{check_rtol, OdeSystem, SolverError, SolverOptions, Stats};
+use super::tableau5p as r5;
+use super::{check_rtol, Method, OdeSystem, SolverError, SolverOptions, Stats};
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 use std::ops::ControlFlow;
@@ -74,6 +75,8 @@ struct Dense<const N: usize> {
     y1: SVector<f64, N>,
     q3: SVector<f64, N>,
     q4: SVector<f64, N>,
+    /// Zero for Rodas4 (whose dense output is a cubic).
+    q5: SVector<f64, N>,
 }
 
 /// `f`, `J = df/dy`, `f_t = df/dt` at the current point.
@@ -88,7 +91,8 @@ struct Trial<const N: usize> {
     y_new: [f64; N],
     /// Weighted RMS norm of the error estimate (NaN/inf if the step is not finite).
     err: f64,
-    k: [[f64; N]; 5],
+    /// The stages (Rodas4 uses the first 5 for its dense output, Rodas5P all 8).
+    k: [[f64; N]; r5::STAGES],
 }
 
 /// Why a step attempt was thrown away (for the error reported at `h_min`).
@@ -148,12 +152,12 @@ impl<const N: usize> Rodas4<N> {
         Ok(Self {
             t: t0,
             y: y0,
-            opts,
             stats: Stats::default(),
             h: None,
             fresh_start: true,
-            ctrl: Controller::default(),
+            ctrl: Controller::for_exponent(opts_method_exponent(&opts)),
             dense: None,
+            opts,
         })
     }
     /// Current time [s].
@@ -201,9 +205,15 @@ impl<const N: usize> Rodas4<N> {
         self.opts.rtol = rtol;
         Ok(())
     }
-    /// Replace all options (validated as in [`Rodas4::new`]); the step size is kept.
+    /// Replace all options (validated as in [`Rodas4::new`]); the step size is kept (a
+    /// change of method restarts the step-size control).
     pub fn set_options(&mut self, opts: SolverOptions<N>) -> Result<(), SolverError> {
         opts.validate()?;
+        if opts.method != self.opts.method {
+            // another method's error history means nothing to this one
+            self.ctrl = Controller::for_exponent(opts_method_exponent(&opts));
+            self.fresh_start = true;
+        }
         self.opts = opts;
         Ok(())
     }
@@ -412,7 +422,7 @@ impl<const N: usize> Rodas4<N> {
                 let euler = Trial {
                     y_new,
                     err: 0.0,
-                    k: [[0.0; N]; 5],
+                    k: [[0.0; N]; r5::STAGES],
                 };
                 let (t0, y0) = (self.t, self.y);
                 self.commit(t_end, &euler);
@@ -516,7 +526,7 @@ impl<const N: usize> Rodas4<N> {
         }
         let s = (t - d.t0) / d.h;
         let s1 = 1.0 - s;
-        Some(d.y0 * s1 + (d.y1 + (d.q3 + d.q4 * s) * s1) * s)
+        Some(d.y0 * s1 + (d.y1 + (d.q3 + (d.q4 + d.q5 * s) * s) * s1) * s)
     }
 
     /// The interval `[t_prev, t]` of the step whose dense output is kept (the last
@@ -547,24 +557,106 @@ impl<const N: usize> Rodas4<N> {
     /// The dense output of the step of size `h` from `(t0, y0)` just committed.
     #[inline]
     fn set_dense(&mut self, t0: f64, y0: SVector<f64, N>, h: f64, trial: &Trial<N>) {
-        let [k1, k2, k3, k4, k5] = &trial.k;
-        let ks = [k1, k2, k3, k4, k5];
-        let q3 = SVector::from(lin([DD21, DD22, DD23, DD24, DD25], ks));
-        let q4 = SVector::from(lin([DD31, DD32, DD33, DD34, DD35], ks));
+        let (q3, q4, q5) = match self.opts.method {
+            Method::Rodas4 => {
+                let [k1, k2, k3, k4, k5, ..] = &trial.k;
+                let ks = [k1, k2, k3, k4, k5];
+                (
+                    lin([DD21, DD22, DD23, DD24, DD25], ks),
+                    lin([DD31, DD32, DD33, DD34, DD35], ks),
+                    [0.0; N],
+                )
+            }
+            Method::Rodas5P => {
+                let ks: [&[f64; N]; r5::STAGES] = std::array::from_fn(|j| &trial.k[j]);
+                (lin(r5::H[0], ks), lin(r5::H[1], ks), lin(r5::H[2], ks))
+            }
+        };
         self.dense = Some(Dense {
             t0,
             t1: self.t,
             h,
             y0,
             y1: self.y,
-            q3,
-            q4,
+            q3: SVector::from(q3),
+            q4: SVector::from(q4),
+            q5: SVector::from(q5),
         });
+    }
+
+    /// A step of the method in force; `None` if `W` is singular.
+    #[inline]
+    fn attempt<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        l: &Linearisation<N>,
+        h: f64,
+    ) -> Option<Trial<N>> {
+        match self.opts.method {
+            Method::Rodas4 => self.attempt4(sys, l, h),
+            Method::Rodas5P => self.attempt5p(sys, l, h),
+        }
+    }
+
+    /// A Rodas5P step of size `h` from `(self.t, self.y)` ([`r5`]); `None` if `W` is
+    /// singular.
+    #[inline]
+    fn attempt5p<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        l: &Linearisation<N>,
+        h: f64,
+    ) -> Option<Trial<N>> {
+        let t = self.t;
+        let y: &[f64; N] = &self.y.data.0[0];
+        let f0: &[f64; N] = &l.f0.data.0[0];
+        let ft: &[f64; N] = &l.ft.data.0[0];
+        let inv_h = 1.0 / h;
+        self.stats.factorizations += 1;
+        let plan = &PlanOf::<N, S>::PLAN;
+        let w_inv = Inverse::of_shifted(&l.jac, inv_h / r5::GAMMA, plan)?;
+        let mut k = [[0.0; N]; r5::STAGES];
+        k[0] = w_inv.solve_array(&comb(f0, [h * r5::D[0]], [ft]), plan);
+        // the stage value Y_i; Y_7 = Y_6 + k_6, Y_8 = Y_7 + k_7 (stiffly accurate)
+        let mut yi = *y;
+        for i in 1..r5::STAGES {
+            if i < 6 {
+                yi = *y;
+                for j in 0..i {
+                    let a = r5::A[i][j];
+                    for n in 0..N {
+                        yi[n] += a * k[j][n];
+                    }
+                }
+            } else {
+                for n in 0..N {
+                    yi[n] += k[i - 1][n];
+                }
+            }
+            let mut r = eval(sys, t + r5::C[i] * h, yi);
+            if r5::D[i] != 0.0 {
+                let hd = h * r5::D[i];
+                for n in 0..N {
+                    r[n] += hd * ft[n];
+                }
+            }
+            for j in 0..i {
+                let c = r5::CC[i][j] * inv_h;
+                for n in 0..N {
+                    r[n] += c * k[j][n];
+                }
+            }
+            k[i] = w_inv.solve_array(&r, plan);
+        }
+        self.stats.rhs_evals += (r5::STAGES - 1) as u64;
+        let y_new = comb(&yi, [1.0], [&k[r5::STAGES - 1]]);
+        let err = self.error_norm(&k[r5::STAGES - 1], &y_new);
+        Some(Trial { y_new, err, k })
     }
 
     /// A Rodas4 step of size `h` from `(self.t, self.y)`; `None` if `W` is singular.
     #[inline]
-    fn attempt<S: OdeSystem<N>>(
+    fn attempt4<S: OdeSystem<N>>(
         &mut self,
         sys: &S,
         l: &Linearisation<N>,
@@ -614,10 +706,11 @@ impl<const N: usize> Rodas4<N> {
 
         let y_new = comb(&y6, [1.0], [&k6]);
         let err = self.error_norm(&k6, &y_new);
+        let z = [0.0; N];
         Some(Trial {
             y_new,
             err,
-            k: [k1, k2, k3, k4, k5],
+            k: [k1, k2, k3, k4, k5, z, z, z],
         })
     }
 
@@ -668,6 +761,10 @@ impl<const N: usize> Rodas4<N> {
             1e-6_f64.max(self.opts.h_min)
         }
     }
+}
+
+fn opts_method_exponent<const N: usize>(o: &SolverOptions<N>) -> u32 {
+    o.method.error_exponent()
 }
 
 fn check_state<const N: usize>(t: f64, y: &SVector<f64, N>) -> Result<(), SolverError> {

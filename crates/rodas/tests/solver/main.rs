@@ -7,4 +7,5 @@ mod api;
 mod past;
 mod perf;
 mod problems;
+mod rodas5p;
 mod tanh_ulp;
