@@ -211,6 +211,8 @@ pub struct Setup<'a> {
     pub me: bool,
     /// The native route's nominals (None: no native route).
     pub native: Option<NativeNominals>,
+    /// The CS run's tolerance (None: the FMU's default).
+    pub cs_tolerance: Option<f64>,
     /// The native route steps past the communication points (stop time at input jumps only).
     pub native_past: bool,
 }
@@ -259,11 +261,11 @@ pub fn compare(s: &Setup, sc: &Scenario) -> Result<Comparison, String> {
     // cache traffic, the CPU's clock) costs the short run a larger share, which best of 5
     // did not filter (S1's CS measured 1.3 to 2.4 ms from run to run of the program; 1.3 alone).
     let (cs_time, ()) = best(s.runs * CS_RUNS_FACTOR, || {
-        crate::cs::run(s.api, sc, None, &mut traj).map(|t| (t, ()))
+        crate::cs::run(s.api, sc, s.cs_tolerance, &mut traj).map(|t| (t, ()))
     })
     .map_err(|e| format!("{}: CS: {e}", sc.name))?;
     let cs_err = Errors::between(&traj, &reference);
-    let cs_counters = crate::cs::crate_counters(sc, &traj);
+    let cs_counters = crate::cs::crate_counters(sc, s.cs_tolerance, &traj);
     let mut native_ref = Vec::new();
     let (native_ref_agreement, cs_err_native) = match s.native {
         Some(nom) => {

@@ -50,11 +50,15 @@ pub struct Counters {
     pub diff_from_fmu: Errors,
 }
 
-/// [`Counters`] of a run at the default tolerance: the same run by the valve crate in this
+/// [`Counters`] of a run at `tolerance` (None: the default): the same run by the valve crate in this
 /// process (`valve::scenario::simulate` with the inputs held), compared with the FMU's
 /// `fmu_run`. Not bit for bit even from the same source: the FMU ends a step at `t + h`,
 /// `simulate` at `(k + 1) dt`.
-pub fn crate_counters(sc: &Scenario, fmu_run: &[[f64; 3]]) -> Option<Counters> {
+pub fn crate_counters(
+    sc: &Scenario,
+    tolerance: Option<f64>,
+    fmu_run: &[[f64; 3]],
+) -> Option<Counters> {
     let mut p = Params::default();
     if let Some(yo) = sc.yo {
         p = p.with_yo(yo).ok()?;
@@ -63,7 +67,7 @@ pub fn crate_counters(sc: &Scenario, fmu_run: &[[f64; 3]]) -> Option<Counters> {
         dt: DT,
         t_end: sc.t_end,
         mode: InputMode::Hold,
-        rtol: md::DEFAULT_TOLERANCE,
+        rtol: tolerance.unwrap_or(md::DEFAULT_TOLERANCE),
     };
     let traj = simulate(&p, sc.schedule, &spec).ok()?;
     let run: Vec<[f64; 3]> = traj

@@ -23,7 +23,7 @@ use std::process::ExitCode;
 const USAGE: &str = "\
 usage: cvode_bench [--quick] [--runs N] [--fmu LIB] [--cvode LIB] [--nominals xml|integrator]
                    [--no-restart] [--clock cpu|wall] [--scenario NAME] [--tables]
-                   [--native peer|integrator|off] [--native-stop-each] [--no-me] [--rtols R,R,..]
+                   [--native peer|integrator|off] [--native-stop-each] [--no-me] [--cs-tolerance T] [--rtols R,R,..]
 
 Times the valve FMU (LIB: its binaries/linux64/pilot_valve.so, default the
 libpilot_valve.so beside this executable: cargo build --release -p pilot_valve)
@@ -57,6 +57,8 @@ at rtol 1e-11 (DQ Jacobian), and prints the ratios at matched accuracy.
                point (stop time), like the ME route (default: no stop time, its
                steps go past the points, which it interpolates, and it restarts at
                an input jump from the interpolated state, as the FMU's CS does)
+  --cs-tolerance T  the CS run at tolerance T (fmi2SetupExperiment; default:
+               the FMU's default)
   --no-me      no ME route (CS against native CVODE only)
   --rtols LIST the sweep's rtols, comma-separated (default 1e-4 to 1e-10 in
                half decades; --quick: 1e-4,1e-6,1e-8)";
@@ -75,6 +77,7 @@ struct Args {
     me: bool,
     rtols: Option<Vec<f64>>,
     native_past: bool,
+    cs_tolerance: Option<f64>,
 }
 
 fn parse() -> Result<Args, String> {
@@ -92,6 +95,7 @@ fn parse() -> Result<Args, String> {
         me: true,
         rtols: None,
         native_past: true,
+        cs_tolerance: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(arg) = it.next() {
@@ -101,6 +105,15 @@ fn parse() -> Result<Args, String> {
             "--tables" => a.tables = true,
             "--no-restart" => a.restart = false,
             "--no-me" => a.me = false,
+            "--cs-tolerance" => {
+                let v = value("a tolerance")?;
+                a.cs_tolerance = Some(
+                    v.parse()
+                        .ok()
+                        .filter(|r: &f64| *r > 0.0 && *r < 1.0)
+                        .ok_or(format!("--cs-tolerance {v}"))?,
+                );
+            }
             "--native-stop-each" => a.native_past = false,
             "--native" => {
                 a.native = match value("peer, integrator or off")?.as_str() {
@@ -241,6 +254,7 @@ fn main() -> ExitCode {
         me: args.me,
         native: args.native,
         native_past: args.native_past,
+        cs_tolerance: args.cs_tolerance,
     };
     let mut done = Vec::new();
     let mut failed = Vec::new();

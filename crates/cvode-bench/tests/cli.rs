@@ -22,6 +22,7 @@ fn help_prints_the_usage() {
     assert_eq!(code, 0);
     assert!(out.starts_with("usage: cvode_bench"), "{out}");
     assert!(out.contains("--quick"), "{out}");
+    assert!(out.contains("--native"), "{out}");
 }
 
 #[test]
@@ -31,6 +32,11 @@ fn bad_arguments_exit_2() {
         &["--nominals", "html"],
         &["--frobnicate"],
         &["--fmu"],
+        &["--native", "html"],
+        &["--rtols", "1e-6,x"],
+        &["--rtols", "2"],
+        &["--cs-tolerance", "0"],
+        &["--no-me", "--native", "off"],
     ] {
         let (code, _, err) = run(args);
         assert_eq!(code, 2, "{args:?}: {err}");
