@@ -10,7 +10,7 @@
 //! `w_i(leaf) = 1`, and the method has order p when `sum_i b_i w_i(T) = 1 / T!` (the tree
 //! factorial) for every tree of up to p nodes (1, 1, 2, 4, 9 trees of order 1 to 5). The
 //! dense output `y(s) = y + sum_i b_i(s) k_i` has order q when
-//! `sum_i b_i(s) w_i(T) = s^|T| / T!` up to q nodes. The non-autonomous terms need
+//! `sum_i b_i(s) w_i(T) = s^|T| / T!` up to q nodes (Rodas5P's: 3 to 1e-12, 4 to 2e-8). The non-autonomous terms need
 //! `c_i = sum_j alpha_ij` and `d_i = sum_j gamma_ij`. The test of the test: Rodas4's
 //! published coefficients give exactly orders 4 and 3 (5 fails), and one perturbed
 //! Rodas5P coefficient fails order 5.
@@ -71,6 +71,7 @@ struct Transformed {
 }
 
 /// `L^-1` of a lower triangular `L`.
+#[allow(clippy::needless_range_loop)]
 fn lower_inverse(l: &[Vec<f64>]) -> Vec<Vec<f64>> {
     let s = l.len();
     let mut inv = vec![vec![0.0; s]; s];
@@ -336,7 +337,7 @@ fn rodas4_has_order_4_its_embedded_solution_order_3() {
     assert_eq!(st.order(&b, 1e-11), 4);
     assert_eq!(st.order(&weights_of(&a6, &st.gamma), 1e-11), 3, "embedded");
     let cs = [0.0, r4::C2, r4::C3, r4::C4, 1.0, 1.0];
-    for i in 0..6 {
-        assert!((st.alpha[i].iter().sum::<f64>() - cs[i]).abs() < 1e-12);
+    for (row, c) in st.alpha.iter().zip(cs) {
+        assert!((row.iter().sum::<f64>() - c).abs() < 1e-12);
     }
 }

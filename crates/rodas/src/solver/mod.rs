@@ -4,7 +4,8 @@
 //! embedded 3rd-order error estimate and dense output, on nalgebra fixed-size
 //! matrices: no heap allocation in the step loop.
 //!
-//! Files: [`tableau`] (the published RODAS4 coefficients), `inverse` (the solves
+//! Files: [`tableau`] (the published RODAS4 coefficients), [`tableau5p`] (Rodas5P's,
+//! selected by [`SolverOptions::method`]), `inverse` (the solves
 //! with `W = I/(gamma h) - J`: Gauss-Jordan inverse with partial pivoting, kinematic
 //! rows eliminated), `controller` (Gustafsson step-size control), `rodas` (the
 //! integrator: stages, error norm, landing on `t_end`, failures, dense output).

@@ -601,6 +601,7 @@ impl<const N: usize> Rodas4<N> {
     /// A Rodas5P step of size `h` from `(self.t, self.y)` ([`r5`]); `None` if `W` is
     /// singular.
     #[inline]
+    #[allow(clippy::needless_range_loop)] // index loops with compile-time bounds, on purpose
     fn attempt5p<S: OdeSystem<N>>(
         &mut self,
         sys: &S,

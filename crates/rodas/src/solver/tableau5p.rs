@@ -3,8 +3,9 @@
 //! BIT Numerical Mathematics 63, 27 (2023); the decimal values as published with the
 //! method (the `Rodas5PTableau` of Julia's OrdinaryDiffEq), not trusted as transcribed:
 //! `crates/rodas/tests/order_conditions.rs` rebuilds the method's standard form from them
-//! and checks every order condition up to order 5 (and 4 for the embedded solution, 4
-//! for the dense output) to 1e-12, and `tests/solver/accuracy.rs` measures order 5.
+//! and checks every order condition up to order 5 (and 4 for the embedded solution) to
+//! 1e-12, the dense output's to order 3 to 1e-12 and order 4 to 2e-8 (the published `H`
+//! satisfy those to about 8 digits), and `tests/solver/rodas5p.rs` measures order 5.
 //!
 //! 8 stages, order 5 with an embedded order-4 estimate, stiffly accurate, L-stable
 //! (Rosenbrock, exact Jacobian). Transformed form, as [`super::tableau`] (Rodas4), with
@@ -16,7 +17,7 @@
 //! ```
 //!
 //! (`c_6 = c_7 = c_8 = 1`, `d_6 = d_7 = d_8 = 0`; the embedded solution is `Y_8`.)
-//! Dense output (4th order, `s = (t - t_old)/h`, `s1 = 1 - s`):
+//! Dense output (4th order up to that defect, `s = (t - t_old)/h`, `s1 = 1 - s`):
 //! `y(s) = s1 y_old + s (y_new + s1 (w_1 + s (w_2 + s w_3)))`, `w_r = sum_j H[r][j] k_j`.
 
 /// Stages.
