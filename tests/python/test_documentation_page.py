@@ -82,3 +82,36 @@ def test_page_loads_cleanly_and_every_image_decodes(browser, tmp_path, fmu, name
         alts = " ".join(i["alt"] for i in images)
         for what in ("p-Q curves", "stability map", "S1 transient"):
             assert what in alts, f"no {what!r} picture among {alts!r}"
+
+
+def test_the_valve_page_reads_in_a_valve_makers_order_and_is_self_contained(browser, tmp_path):
+    """The sections in the order a data sheet has them (what it is, connecting it, setting it,
+    the data sheet, limits, importer quirks, then the equations); every link points to an
+    anchor of the page or to a file inside the FMU; and the page names no repository file a
+    user of the FMU does not have."""
+    fmu = util.FMU
+    if not fmu.is_file():
+        pytest.fail(f"{fmu} is missing: cargo run --release -p fmu-packaging", pytrace=False)
+    files = set(zipfile.ZipFile(fmu).namelist())
+    page_file = tmp_path / "documentation" / "index.html"
+    page_file.parent.mkdir()
+    page_file.write_bytes(zipfile.ZipFile(fmu).read("documentation/index.html"))
+    page = browser.new_page()
+    page.goto(page_file.as_uri(), wait_until="load")
+    ids = page.evaluate("() => [...document.querySelectorAll('h2')].map(h => h.id)")
+    links = page.evaluate("() => [...document.querySelectorAll('a[href]')].map(a => a.getAttribute('href'))")
+    anchors = set(page.evaluate("() => [...document.querySelectorAll('[id]')].map(e => e.id)"))
+    text = page.evaluate("() => document.body.innerText")
+    page.close()
+    order = ["what", "connecting", "setting", "datasheet", "limits", "quirks", "equations"]
+    assert [i for i in ids if i in order] == order, ids
+    assert ids.index("equations") > ids.index("quirks"), ids
+    for href in links:
+        if href.startswith("#"):
+            assert href[1:] in anchors, f"link to a missing anchor {href}"
+        else:
+            assert "://" not in href, f"a link off the FMU: {href}"
+            target = str(Path("documentation", href)).replace("documentation/../", "")
+            assert target in files, f"link to {href}, which the FMU lacks"
+    for repo_only in ("docs/model.md", "docs/defaults.md", "README", "tests/python", "crates/"):
+        assert repo_only not in text, f"the page points into the repository: {repo_only!r}"
