@@ -33,6 +33,5 @@ pub fn params() -> Params {
     Params::new(candidate()).expect("the candidate set is valid")
 }
 
-/// One bar [Pa], one L/min [m3/s].
-pub const BAR: f64 = 1e5;
-pub const LPM: f64 = 1e-3 / 60.0;
+/// One bar [Pa], one L/min [m3/s]: the library's.
+pub use valve::datasheet::{BAR, LPM};

@@ -8,8 +8,7 @@ use super::statics;
 use valve::datasheet::set_pressure::{self, solve_for};
 use valve::model::{ParamValues, Params, YO_DEFAULT, YO_MAX};
 
-const BAR: f64 = 1e5;
-const LPM: f64 = 1.0 / 60_000.0;
+use valve::datasheet::{BAR, LPM};
 
 /// Parameter sets other than the defaults: other orifices, springs, piston.
 fn variants() -> Vec<(&'static str, ParamValues)> {

@@ -10,7 +10,7 @@ use valve::fmu::Valve;
 use valve::model::{Inputs, Params};
 use valve::scenario::{self, InputMode, RunSpec};
 
-const BAR: f64 = 1e5;
+use valve::datasheet::BAR;
 
 fn instance(named: &[(u32, f64)]) -> Valve {
     let mut v = Valve::new();
