@@ -188,7 +188,7 @@
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="x" valueReference="3" causality="output" variability="continuous" initial="calculated"
-      description="Main piston lift (0 on the seat), state, motion (7)">
+      description="Main piston position, state, motion (7): 0 touching the seat, negative pressed into it (the seat is a stiff spring: about -2.4 um at rest), the opening is x_lift">
       <Real declaredType="Length" unit="m" displayUnit="mm" nominal="1e-4"/>
     </ScalarVariable>
     <!-- index 5 -->
@@ -198,7 +198,7 @@
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="y" valueReference="5" causality="output" variability="continuous" initial="calculated"
-      description="Pilot poppet lift (0 on the seat), state, motion (19)">
+      description="Pilot poppet position, state, motion (19): 0 touching the seat, negative pressed into it (the seat is a stiff spring: about -1.2 um at rest), the opening is y_lift">
       <Real declaredType="Length" unit="m" displayUnit="mm" nominal="1e-4"/>
     </ScalarVariable>
     <!-- index 7 -->
@@ -529,6 +529,17 @@
       description="Co-Simulation for real time: each step integrates by fixed internal steps of at most 10 us, none rejected, so a step of a given size always costs the same bounded work (the error is then not controlled by the tolerance)">
       <Boolean start="false"/>
     </ScalarVariable>
+    <!-- The lifts a user reads (docs/model.md section 4): the openings, 0 at rest. -->
+    <!-- index 70 -->
+    <ScalarVariable name="x_lift" valueReference="17" causality="output" variability="continuous" initial="calculated"
+      description="Main stage opening min(max(x, 0), xmax): the lift that sets the main flow area, 0 on the seat (the state x is negative there by the seat's elastic penetration)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="y_lift" valueReference="18" causality="output" variability="continuous" initial="calculated"
+      description="Pilot opening min(max(y, 0), ymax): the lift that sets the pilot flow area, 0 on the seat (the state y is negative there by the seat's elastic penetration)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -556,6 +567,8 @@
       <Unknown index="12" dependencies="3 6 17" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="13" dependencies="1 17" dependenciesKind="fixed fixed"/>
       <Unknown index="14" dependencies="1 3 4 6 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="71" dependencies="6" dependenciesKind="dependent"/>
     </Outputs>
     <!-- dx/dt = vx and dy/dt = vy: factor 1 (constant). -->
     <Derivatives>
@@ -592,6 +605,8 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -59,7 +59,8 @@ pub const DERIVATIVE_VRS: [ValueReference; N_STATES] = [
 ];
 /// Value references of the inputs, in Jacobian column order `[av, Qp, Pt]`.
 pub const INPUT_VRS: [ValueReference; N_INPUTS] = [md::VR_av, md::VR_Qp, md::VR_Pt];
-/// Value references of the flows, in [`model::Outputs`] field order.
+/// Value references of the outputs after the states (flows, then lifts), in
+/// [`model::Outputs`] field order.
 pub const FLOW_VRS: [ValueReference; model::N_OUTPUTS] = [
     md::VR_Q1,
     md::VR_Q2,
@@ -68,6 +69,8 @@ pub const FLOW_VRS: [ValueReference; model::N_OUTPUTS] = [
     md::VR_Qtp,
     md::VR_Ql,
     md::VR_Qrv,
+    md::VR_x_lift,
+    md::VR_y_lift,
 ];
 
 /// The `nominal` attributes of the states in modelDescription.xml.

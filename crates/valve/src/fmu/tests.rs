@@ -104,7 +104,7 @@ fn inputs_default_equals_the_xml_starts() {
 
 #[test]
 fn states_and_flows_are_calculated_outputs_and_steady_init_is_false() {
-    let flows = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"];
+    let flows = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv", "x_lift", "y_lift"];
     for name in STATE_NAMES.iter().chain(&flows) {
         let v = var(name);
         assert_eq!(
@@ -122,7 +122,7 @@ fn states_and_flows_are_calculated_outputs_and_steady_init_is_false() {
             .iter()
             .filter(|v| v.causality == Causality::Output)
             .count(),
-        14
+        16
     );
     let s = var("steady_init");
     assert_eq!(
@@ -139,6 +139,7 @@ fn states_and_flows_are_calculated_outputs_and_steady_init_is_false() {
     let mut expected: Vec<usize> = OUTPUTS.iter().map(|u| u.var).collect();
     expected.push(pos("yo"));
     expected.extend(DERIVATIVES.iter().map(|u| u.var));
+    expected.sort_unstable();
     assert_eq!(iu, expected);
     // The derivatives, in state order: der(P) ... der(vy), of the states P ... vy.
     for (k, d) in DERIVATIVES.iter().enumerate() {
@@ -254,7 +255,7 @@ fn sample_points() -> Vec<(State, Inputs)> {
 /// The row of `[d/dx | d/du]` (7 states, then av, Qp, Pt) of an unknown of
 /// ModelStructure: a state output, a flow or a state derivative.
 fn jacobian_row(name: &str, p: &Params, x: &State, u: &Inputs) -> [f64; 10] {
-    let flows = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"];
+    let flows = model::FLOW_NAMES;
     let (_, hx, hu) = model::output_jacobian(p, x, u);
     let j = model::jacobian(p, x, u);
     std::array::from_fn(|k| {
@@ -330,7 +331,7 @@ fn output_and_derivative_dependencies_are_the_true_ones() {
             checked += 1;
         }
     }
-    assert_eq!(checked, 21 * 10);
+    assert_eq!(checked, (OUTPUTS.len() + DERIVATIVES.len()) * 10);
     // Ql = kl (P - Pt): the fixed factors are kl and -kl.
     let (x, u) = points[0];
     let (_, hx, hu) = model::output_jacobian(&p, &x, &u);

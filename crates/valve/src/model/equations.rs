@@ -13,7 +13,7 @@ use nalgebra::SMatrix;
 use rodas::dual::{Dual, Scalar};
 
 /// Number of outputs of [`outputs_generic`] (the fields of [`Outputs`]).
-pub const N_OUTPUTS: usize = 7;
+pub const N_OUTPUTS: usize = 9;
 /// Seeds of the one-pass Jacobian: 7 states, then 3 inputs.
 const NS: usize = N_STATES + N_INPUTS;
 
@@ -80,7 +80,9 @@ pub fn derivatives_generic<S: Scalar>(
     [dP, dP1, dP2, vx, Fmain * d.inv_ms, vy, Fpilot * d.inv_my]
 }
 
-/// The outputs `[Q1, Q2, Qv, Qts, Qtp, Ql, Qrv]` (the field order of [`Outputs`]) [m3/s].
+/// The outputs `[Q1, Q2, Qv, Qts, Qtp, Ql, Qrv]` [m3/s] and `[x_lift, y_lift]` [m]
+/// (the field order of [`Outputs`]): the flows of section 3 and the clamped lifts
+/// of section 4, the openings that set the areas.
 #[inline(always)]
 pub fn outputs_generic<S: Scalar>(
     p: &Params,
@@ -88,7 +90,8 @@ pub fn outputs_generic<S: Scalar>(
     u: &[S; N_INPUTS],
 ) -> [S; N_OUTPUTS] {
     let f = flows(p, x, u);
-    [f.Q1, f.Q2, f.Qv, f.Qts, f.Qtp, f.Ql, f.Qts + f.Qtp + f.Ql]
+    let (x_lift, y_lift) = (x[3].clamp_re(0.0, p.xmax), x[5].clamp_re(0.0, p.ymax));
+    [f.Q1, f.Q2, f.Qv, f.Qts, f.Qtp, f.Ql, f.Qts + f.Qtp + f.Ql, x_lift, y_lift]
 }
 
 #[inline(always)]
@@ -116,7 +119,7 @@ pub fn derivatives(p: &Params, x: &State, u: &Inputs) -> State {
 #[must_use]
 pub fn outputs(p: &Params, x: &State, u: &Inputs) -> Outputs {
     let (xa, ua) = arrays(x, u);
-    let [Q1, Q2, Qv, Qts, Qtp, Ql, Qrv] = outputs_generic(p, &xa, &ua);
+    let [Q1, Q2, Qv, Qts, Qtp, Ql, Qrv, x_lift, y_lift] = outputs_generic(p, &xa, &ua);
     Outputs {
         Q1,
         Q2,
@@ -125,6 +128,8 @@ pub fn outputs(p: &Params, x: &State, u: &Inputs) -> Outputs {
         Qtp,
         Ql,
         Qrv,
+        x_lift,
+        y_lift,
     }
 }
 
@@ -183,7 +188,7 @@ pub fn jacobian_along(p: &Params, x: &State, u: &Inputs, du: &Inputs) -> Jacobia
     }
 }
 
-/// The outputs and their Jacobians `d(outputs)/dx` (7x7), `d(outputs)/du` (7x3);
+/// The outputs and their Jacobians `d(outputs)/dx`, `d(outputs)/du`;
 /// rows in [`Outputs`] field order.
 #[must_use]
 pub fn output_jacobian(
@@ -206,20 +211,22 @@ pub fn output_jacobian(
         Qtp: v[4],
         Ql: v[5],
         Qrv: v[6],
+        x_lift: v[7],
+        y_lift: v[8],
     };
     (o, dx, du)
 }
 
 #[inline(always)]
-fn split(
-    r: &[Dual<NS>; 7],
+fn split<const R: usize>(
+    r: &[Dual<NS>; R],
 ) -> (
-    nalgebra::SVector<f64, 7>,
-    SMatrix<f64, 7, N_STATES>,
-    SMatrix<f64, 7, N_INPUTS>,
+    nalgebra::SVector<f64, R>,
+    SMatrix<f64, R, N_STATES>,
+    SMatrix<f64, R, N_INPUTS>,
 ) {
-    let v = nalgebra::SVector::<f64, 7>::from_fn(|i, _| r[i].re);
-    let dx = SMatrix::<f64, 7, N_STATES>::from_fn(|i, j| r[i].eps[j]);
-    let du = SMatrix::<f64, 7, N_INPUTS>::from_fn(|i, j| r[i].eps[N_STATES + j]);
+    let v = nalgebra::SVector::<f64, R>::from_fn(|i, _| r[i].re);
+    let dx = SMatrix::<f64, R, N_STATES>::from_fn(|i, j| r[i].eps[j]);
+    let du = SMatrix::<f64, R, N_INPUTS>::from_fn(|i, j| r[i].eps[N_STATES + j]);
     (v, dx, du)
 }

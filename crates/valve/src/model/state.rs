@@ -33,7 +33,7 @@ pub struct InputError {
     pub reason: String,
 }
 
-/// All flows [m^3/s] (docs/model.md section 3).
+/// All flows [m^3/s] (docs/model.md section 3) and the lifts a user reads [m].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
     /// (2) damping orifice 1, P -> P1.
@@ -50,6 +50,11 @@ pub struct Outputs {
     pub Ql: f64,
     /// `Qts + Qtp + Ql`, all the relief valve passes to tank.
     pub Qrv: f64,
+    /// Main stage opening `min(max(x, 0), xmax)` [m]: 0 at rest (the state `x`
+    /// is negative there, the seat's elastic penetration).
+    pub x_lift: f64,
+    /// Pilot opening `min(max(y, 0), ymax)` [m]: 0 at rest.
+    pub y_lift: f64,
 }
 
 impl Outputs {
@@ -57,7 +62,8 @@ impl Outputs {
     #[must_use]
     pub fn to_array(&self) -> [f64; FLOW_NAMES.len()] {
         [
-            self.Q1, self.Q2, self.Qv, self.Qts, self.Qtp, self.Ql, self.Qrv,
+            self.Q1, self.Q2, self.Qv, self.Qts, self.Qtp, self.Ql, self.Qrv, self.x_lift,
+            self.y_lift,
         ]
     }
 }

@@ -76,8 +76,11 @@ named_values! {
 /// The states, in state-vector order (each is also an output).
 pub const STATE_NAMES: [&str; 7] = ["P", "P1", "P2", "x", "vx", "y", "vy"];
 
-/// The flows, in the order of `Outputs::to_array` (outputs after the states).
-pub const FLOW_NAMES: [&str; 7] = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"];
+/// The outputs after the states, in the order of `Outputs::to_array`: the flows,
+/// then the lifts a user reads (the openings, 0 at rest).
+pub const FLOW_NAMES: [&str; 9] = [
+    "Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv", "x_lift", "y_lift",
+];
 
 /// The Boolean parameters and their defaults: `steady_init` starts the run at
 /// the equilibrium for the inputs at the start time instead of the rest state.

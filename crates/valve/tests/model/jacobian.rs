@@ -80,12 +80,12 @@ fn states_of(p: &Params) -> Vec<(&'static str, State, Inputs)> {
 }
 
 /// Central differences of `g` (7 rows) w.r.t. states and inputs.
-fn fd(
-    g: impl Fn(&State, &Inputs) -> SVector<f64, 7>,
+fn fd<const R: usize>(
+    g: impl Fn(&State, &Inputs) -> SVector<f64, R>,
     x: &State,
     u: &Inputs,
-) -> (SMatrix<f64, 7, 7>, SMatrix<f64, 7, 3>) {
-    let mut dx = SMatrix::<f64, 7, 7>::zeros();
+) -> (SMatrix<f64, R, 7>, SMatrix<f64, R, 3>) {
+    let mut dx = SMatrix::<f64, R, 7>::zeros();
     for j in 0..7 {
         let h = 1e-7 * (x[j].abs() + XS[j]);
         let (mut a, mut b) = (*x, *x);
@@ -93,7 +93,7 @@ fn fd(
         b[j] -= h;
         dx.set_column(j, &((g(&a, u) - g(&b, u)) / (2.0 * h)));
     }
-    let mut du = SMatrix::<f64, 7, 3>::zeros();
+    let mut du = SMatrix::<f64, R, 3>::zeros();
     let ua = u.to_array();
     for j in 0..3 {
         let h = 1e-7 * (ua[j].abs() + US[j]);
@@ -108,13 +108,13 @@ fn fd(
 
 /// Compares exact and FD entries scaled by the variable magnitude (`J_ij s_j`),
 /// relative to the largest scaled entry of the row.
-fn compare<const C: usize>(
+fn compare<const R: usize, const C: usize>(
     what: &str,
-    exact: &SMatrix<f64, 7, C>,
-    fd: &SMatrix<f64, 7, C>,
+    exact: &SMatrix<f64, R, C>,
+    fd: &SMatrix<f64, R, C>,
     s: &[f64],
 ) {
-    for i in 0..7 {
+    for i in 0..R {
         let row = (0..C)
             .map(|j| (exact[(i, j)] * s[j]).abs())
             .fold(0.0, f64::max);
@@ -206,7 +206,9 @@ fn output_jacobian_matches_finite_differences() {
     for (name, p, x, u) in states() {
         let vec = |x: &State, u: &Inputs| {
             let o = outputs(&p, x, u);
-            SVector::<f64, 7>::from([o.Q1, o.Q2, o.Qv, o.Qts, o.Qtp, o.Ql, o.Qrv])
+            SVector::<f64, 9>::from([
+                o.Q1, o.Q2, o.Qv, o.Qts, o.Qtp, o.Ql, o.Qrv, o.x_lift, o.y_lift,
+            ])
         };
         let (o, dx, du) = output_jacobian(&p, &x, &u);
         assert_eq!(o, outputs(&p, &x, &u));

@@ -26,9 +26,31 @@ fn flows_come_out_in_the_order_of_their_names() {
         Qtp: 5.0,
         Ql: 6.0,
         Qrv: 7.0,
+        x_lift: 8.0,
+        y_lift: 9.0,
     };
-    assert_eq!(FLOW_NAMES, ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"]);
-    assert_eq!(o.to_array(), [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
+    assert_eq!(
+        FLOW_NAMES,
+        ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv", "x_lift", "y_lift"]
+    );
+    assert_eq!(o.to_array(), [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+}
+
+/// The lifts a user reads are the openings of section 4: `min(max(q, 0), qmax)`,
+/// 0 where the seat is pressed in (negative state), the stroke at and past the stop.
+#[test]
+fn the_lifts_are_the_clamped_positions() {
+    let p = valve::model::Params::default();
+    let u = Inputs::default();
+    for (x, y, want_x, want_y) in [
+        (-2.4e-6, -1.2e-6, 0.0, 0.0),
+        (1e-4, 2e-5, 1e-4, 2e-5),
+        (p.xmax + 1e-6, p.ymax + 1e-6, p.xmax, p.ymax),
+    ] {
+        let s = State::from([1e7, 1e7, 1e7, x, 0.0, y, 0.0]);
+        let o = valve::model::outputs(&p, &s, &u);
+        assert_eq!((o.x_lift, o.y_lift), (want_x, want_y), "x = {x}, y = {y}");
+    }
 }
 
 #[test]
