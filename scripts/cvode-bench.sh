@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The CS-against-CVODE benchmark of issue 15 (crates/cvode-bench): installs Debian's
-# libsundials-dev if missing, checks the bench's CVODE declarations against the installed
-# 6.4 headers (crates/cvode-bench/pin/cvode_pin.c), and runs the bench on the packaged
-# FMU's linux64 binary (target/fmu/pilot_valve.fmu), else on the cdylib
-# target/release/libpilot_valve.so.
+# The FMU's Co-Simulation against CVODE on its Model Exchange, at matched accuracy
+# (crates/cvode-bench): installs Debian's libsundials-dev if missing, checks the bench's
+# CVODE declarations against the installed 6.4 headers (crates/cvode-bench/pin/cvode_pin.c),
+# and runs the bench on the packaged FMU's linux64 binary (target/fmu/pilot_valve.fmu),
+# else on the cdylib target/release/libpilot_valve.so.
 #   scripts/cvode-bench.sh              the quick mode: it works, the numbers are sane
 #   scripts/cvode-bench.sh --full ARGS  the full comparison (ARGS go to cvode_bench, e.g.
 #                                       --runs 5 --tables; cvode_bench --help lists them)

@@ -1,9 +1,10 @@
-//! Issue 4, item 5: parameter sets and inputs the integrator cannot handle
-//! end every fmi2DoStep within a bounded wall time, with fmi2Discard (the
-//! layer's policy for an integration failure), a message naming fmi2DoStep
-//! and the cause, and fmi2GetRealStatus(fmi2LastSuccessfulTime) telling
-//! where the integration stopped (finite, in [t, t + h)). Cases that the
-//! integrator does handle are run to the end and must stay finite.
+//! Integration failures end the step, never hang: parameter sets and inputs
+//! the integrator cannot handle end every fmi2DoStep within a bounded wall
+//! time, with fmi2Discard (the layer's policy for an integration failure), a
+//! message naming fmi2DoStep and the cause, and
+//! fmi2GetRealStatus(fmi2LastSuccessfulTime) telling where the integration
+//! stopped (finite, in [t, t + h)). Cases that the integrator does handle are
+//! run to the end and must stay finite.
 //!
 //! How fast a failure ends is counted, not timed: the same case run by the
 //! library (`ValveSim`, the code the FMU steps with) must stop at the same

@@ -1,4 +1,5 @@
-//! Issue 4, item 1: a seeded call-sequence fuzzer over the cdylib's C API.
+//! No call sequence, legal or not, crashes the cdylib or changes what a failed
+//! call must leave alone: a seeded call-sequence fuzzer over its C API.
 //! Each sequence instantiates (sometimes wrongly), makes 1..40 random calls,
 //! legal and illegal, with hostile values, and frees. A shadow model of the
 //! FMI 2.0 co-simulation state machine (an independent transcription of the

@@ -1,6 +1,6 @@
-//! Issue 4, item 4: 8 instances of the cdylib on 8 threads at once give
-//! results bit-identical to the same runs made one after the other (no
-//! shared mutable state between instances).
+//! Instances share no mutable state: 8 instances of the cdylib on 8 threads
+//! at once give results bit-identical to the same runs made one after the
+//! other.
 use crate::support::*;
 use valve::fmu::md;
 

@@ -1,8 +1,8 @@
-//! Issue 4, item 3: the C-API workload that `scripts/valgrind.sh` runs under
-//! valgrind memcheck (ignored in the normal suite; it is also a plain test):
-//! a full S1 through the cdylib with ramps (fmi2SetRealInputDerivatives),
-//! FMU state get/set/serialize/deserialize/free, error paths that log, and
-//! 1,000 instantiate/free cycles.
+//! No leak and no invalid access on the C API's paths: the workload that
+//! `scripts/valgrind.sh` runs under valgrind memcheck (ignored in the normal
+//! suite; it is also a plain test): a full S1 through the cdylib with ramps
+//! (fmi2SetRealInputDerivatives), FMU state get/set/serialize/deserialize/free,
+//! error paths that log, and 1,000 instantiate/free cycles.
 use crate::support::*;
 use fmi2_layer::types::*;
 use std::ptr::null_mut;

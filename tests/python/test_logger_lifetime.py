@@ -1,5 +1,6 @@
-"""pytest must not crash after a logged instance is freed (issue 16). fmpy's C logger proxy
-keeps one process-wide pointer to a Python callback; util.Slave used to register a callback per
+"""Freeing a logged instance leaves no dangling logger callback: a later message of any
+instance must not crash the process (pytest included). fmpy's C logger proxy keeps one
+process-wide pointer to a Python callback; util.Slave used to register a callback per
 instance there, so once that instance was freed the next message of any instance (fmpy's own
 default callbacks go through the same proxy) called freed memory: SIGSEGV, which killed pytest
 midway. util.logged_callbacks now registers one callback for the process's life and dispatches.

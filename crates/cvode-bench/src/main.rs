@@ -1,7 +1,8 @@
 //! The valve FMU's Co-Simulation against SUNDIALS CVODE integrating the same FMU through
-//! its Model Exchange interface (issue 15), in one run, on S1 and the data-sheet
-//! scenarios; see `--help`. Exit status 0: every sanity check passed; 1: one failed;
-//! 2: bad arguments or a library that cannot be opened.
+//! its Model Exchange interface, compared at matched accuracy (the fastest CVODE run whose
+//! error is at most the CS run's, both scored against one reference), in one run, on S1
+//! and the data-sheet scenarios; see `--help`. Exit status 0: every sanity check passed;
+//! 1: one failed; 2: bad arguments or a library that cannot be opened.
 
 mod checks;
 mod clock;
