@@ -34,7 +34,7 @@ stage() {
 T0=$(now_us)
 stage "python venv (.venv, pinned fmpy, pytest, fmu-manipulation-toolbox, libcosimpy)" ensure_venv "$ROOT"
 stage "cargo test --workspace --release" "$CARGO" test --workspace --release
-stage "valgrind memcheck (scripts/valgrind.sh)" scripts/valgrind.sh
+stage "valgrind memcheck, FMI 2.0 and FMI 3.0 binaries (scripts/valgrind.sh all)" scripts/valgrind.sh all
 stage "cross toolchains: mingw-w64, Wine, aarch64 gcc, qemu, rustup targets (scripts/cross/setup.sh)" \
     scripts/cross/setup.sh --keep-going
 stage "cargo run --release -p fmu-packaging (linux64, win64, aarch64-linux)" "$CARGO" run --release -p fmu-packaging

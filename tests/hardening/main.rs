@@ -1,7 +1,7 @@
 //! The valve's cdylib loaded with dlopen as an importer loads it, under
 //! hostile use: random call sequences against a shadow state machine, solver
 //! faults, threads, and the workload valgrind runs
-//! (`cargo test --release --test hardening`; `scripts/valgrind.sh`).
+//! (`cargo test --release --test hardening`; `scripts/valgrind.sh fmi2`).
 #![allow(non_snake_case)]
 
 mod faults;

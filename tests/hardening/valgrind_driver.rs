@@ -1,5 +1,5 @@
 //! No leak and no invalid access on the C API's paths: the workload that
-//! `scripts/valgrind.sh` runs under valgrind memcheck (ignored in the normal
+//! `scripts/valgrind.sh fmi2` runs under valgrind memcheck (ignored in the normal
 //! suite; it is also a plain test): a full S1 through the cdylib with ramps
 //! (fmi2SetRealInputDerivatives), FMU state get/set/serialize/deserialize/free,
 //! error paths that log, and 1,000 instantiate/free cycles.
@@ -9,7 +9,7 @@ use std::ptr::null_mut;
 use valve::fmu::md;
 
 #[test]
-#[ignore = "run by scripts/valgrind.sh (memcheck)"]
+#[ignore = "run by scripts/valgrind.sh fmi2 (memcheck)"]
 fn valgrind_workload() {
     let api = api();
     let host = Host::new();

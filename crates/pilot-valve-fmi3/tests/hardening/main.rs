@@ -2,7 +2,7 @@
 //! under hostile use: random call sequences against a shadow state machine
 //! (also with intermediate-update callbacks that misbehave), and the workload
 //! valgrind runs (`cargo test --release -p pilot_valve_fmi3 --test hardening`;
-//! `scripts/valgrind_fmi3.sh`).
+//! `scripts/valgrind.sh fmi3`).
 #![allow(non_snake_case)]
 
 #[path = "../support/mod.rs"]

@@ -1,4 +1,4 @@
-//! The C-API workload that `scripts/valgrind_fmi3.sh` runs under valgrind
+//! The C-API workload that `scripts/valgrind.sh fmi3` runs under valgrind
 //! memcheck (ignored in the normal suite; it is also a plain test): S1
 //! through the FMI 3.0 binary with inputs held per 1 ms step, 100 ms of it
 //! with an intermediate-update callback that reads and sets values, Model
@@ -9,7 +9,7 @@ use crate::support::*;
 use std::ptr::null_mut;
 
 #[test]
-#[ignore = "run by scripts/valgrind_fmi3.sh (memcheck)"]
+#[ignore = "run by scripts/valgrind.sh fmi3 (memcheck)"]
 fn valgrind_workload() {
     let api = api();
     let host = Host::new();
