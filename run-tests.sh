@@ -11,25 +11,7 @@ cd "$(dirname "$0")"
 ROOT="$PWD"
 CARGO="${CARGO:-cargo}"
 source tests/python/venv.sh
-
-now_us() {
-    if [ -n "${EPOCHREALTIME:-}" ]; then echo "${EPOCHREALTIME//[.,]/}"; else echo "$(($(date +%s) * 1000000))"; fi
-}
-secs() { # microseconds since $1, as seconds with one decimal
-    local d=$(($(now_us) - $1))
-    printf '%d.%d' "$((d / 1000000))" "$((d % 1000000 / 100000))"
-}
-
-stage() {
-    local name="$1"
-    shift
-    echo
-    echo "==> $name"
-    local t0
-    t0=$(now_us)
-    "$@"
-    echo "<== $name: $(secs "$t0") s"
-}
+source scripts/stages.sh # stage NAME CMD...: timed, "==> NAME" ... "<== NAME: S s"
 
 T0=$(now_us)
 stage "python venv (.venv, pinned fmpy, pytest, fmu-manipulation-toolbox, libcosimpy)" ensure_venv "$ROOT"

@@ -5,7 +5,8 @@
 //! x86_64-linux, x86_64-windows, aarch64-linux, terminalsAndIcons/icon.png, reference results
 //! from its x86_64-linux binary: `reference3`); the pump FMU (`pump`). Binary-only FMUs: no
 //! sources/. Then the S1 cross-check folder and circuit.ssp (deliver.rs). Which platforms:
-//! `platforms.rs` (`FMU_PLATFORMS=linux64` or `-- --platforms linux64`).
+//! `platforms.rs` (`FMU_PLATFORMS=linux64` or `-- --platforms linux64`). Which cargo profile:
+//! release, or `FMU_PROFILE` (`profile_args`).
 
 mod archive;
 mod csv;
@@ -73,6 +74,26 @@ fn target_dir(root: &Path) -> PathBuf {
     }
 }
 
+/// The cargo profile the binaries and the scenario runner are built with: `release` (what a
+/// release ships), or the one `FMU_PROFILE` names, e.g. `quick` (scripts/quick-test.sh: no LTO,
+/// incremental) for a fast rebuild while iterating. `--release` when unset, so the commands
+/// are the ones they always were.
+fn profile_args() -> Vec<String> {
+    match std::env::var("FMU_PROFILE") {
+        Ok(p) if !p.is_empty() && p != "release" => vec!["--profile".into(), p],
+        _ => vec!["--release".into()],
+    }
+}
+
+/// The folder of [`profile_args`]'s profile under a target directory (`dev` writes `debug/`).
+fn profile_dir() -> String {
+    match std::env::var("FMU_PROFILE") {
+        Ok(p) if p == "dev" => "debug".into(),
+        Ok(p) if !p.is_empty() => p,
+        _ => "release".into(),
+    }
+}
+
 fn cargo(root: &Path, args: &[&str]) -> Res<()> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     step(&format!("{cargo} {}", args.join(" ")));
@@ -93,7 +114,7 @@ fn read(path: &Path) -> Res<Vec<u8>> {
 
 /// Runs `scenarios s1 --csv` and reads its CSV, or says why there are no plots.
 fn s1_scenario(root: &Path, target: &Path, fmu_dir: &Path) -> Res<doc::Scenario> {
-    let exe = target.join("release").join("scenarios");
+    let exe = target.join(profile_dir()).join("scenarios");
     if !root.join(SCENARIOS_RS).exists() || !exe.exists() {
         let why = format!(
             "the scenario runner {} was not available when this FMU was packaged",
@@ -143,7 +164,7 @@ fn s2_scenarios(
     fmu_dir: &Path,
     vars: &[variables::Variable],
 ) -> Res<Vec<(f64, plot::Table)>> {
-    let exe = target.join("release").join("scenarios");
+    let exe = target.join(profile_dir()).join("scenarios");
     if !exe.exists() {
         return Ok(Vec::new());
     }
@@ -189,7 +210,7 @@ fn s2_scenarios(
 
 /// The data sheet (`scenarios datasheet --csv-dir fmu_dir/datasheet`) as the page's section.
 fn datasheet_section(target: &Path, fmu_dir: &Path) -> Res<String> {
-    let exe = target.join("release").join("scenarios");
+    let exe = target.join(profile_dir()).join("scenarios");
     let dir = fmu_dir.join("datasheet");
     step(&format!(
         "{} datasheet --csv-dir {}",
@@ -245,10 +266,11 @@ fn run() -> Res<PathBuf> {
     let t0 = Instant::now();
     let bins = platforms::build(&root, &target, "pilot_valve", "pilot_valve", &platforms)?;
     if root.join(SCENARIOS_RS).exists() {
-        cargo(
-            &root,
-            &["build", "--release", "--bin", "scenarios", "-p", "valve"],
-        )?;
+        let profile = profile_args();
+        let mut args: Vec<&str> = vec!["build"];
+        args.extend(profile.iter().map(String::as_str));
+        args.extend(["--bin", "scenarios", "-p", "valve"]);
+        cargo(&root, &args)?;
     }
     step(&format!("built in {:.1} s", t0.elapsed().as_secs_f64()));
 

@@ -15,6 +15,7 @@
 //! Selection, for iterating on one platform: `FMU_PLATFORMS=linux64` (comma-separated; FMI 2.0
 //! names, FMI 3.0 names or Rust targets) or `cargo run --release -p fmu-packaging --
 //! --platforms linux64`. Default: all. `FMU_CROSS_ROUTE=rustup|debian` forces one route.
+//! `FMU_PROFILE` builds with another cargo profile than release (`super::profile_args`).
 //!
 //! Every built binary is also copied to `target/fmu/binaries/<FMI 3.0 folder>/<id>.<ext>`,
 //! where the test scripts and the FMI 3.0 packaging find it.
@@ -227,12 +228,18 @@ fn route(p: &Platform) -> Result<Route, String> {
     }
 }
 
-/// `cargo build --release --lib -p <package>` for `p`; returns the file cargo wrote.
+/// `cargo build --release --lib -p <package>` for `p` (`--profile $FMU_PROFILE` where set);
+/// returns the file cargo wrote.
 fn build_one(root: &Path, target: &Path, package: &str, lib: &str, p: &Platform) -> Res<PathBuf> {
     let file = format!("{}{lib}{}", p.prefix, p.suffix);
+    let profile = super::profile_args();
+    let dir = super::profile_dir();
     if p.host {
-        super::cargo(root, &["build", "--release", "--lib", "-p", package])?;
-        return Ok(target.join("release").join(file));
+        let mut args: Vec<&str> = vec!["build"];
+        args.extend(profile.iter().map(String::as_str));
+        args.extend(["--lib", "-p", package]);
+        super::cargo(root, &args)?;
+        return Ok(target.join(dir).join(file));
     }
     let route = route(p)?;
     let linker_var = format!(
@@ -244,9 +251,7 @@ fn build_one(root: &Path, target: &Path, package: &str, lib: &str, p: &Platform)
     match route {
         Route::Rustup => {
             cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-            cmd.args([
-                "build",
-                "--release",
+            cmd.arg("build").args(&profile).args([
                 "--lib",
                 "-p",
                 package,
@@ -258,9 +263,7 @@ fn build_one(root: &Path, target: &Path, package: &str, lib: &str, p: &Platform)
         Route::DebianBuildStd => {
             out_dir = target.join("cross-debian-rust");
             cmd = Command::new(DEBIAN_CARGO);
-            cmd.args([
-                "build",
-                "--release",
+            cmd.arg("build").args(&profile).args([
                 "--lib",
                 "-p",
                 package,
@@ -289,7 +292,7 @@ fn build_one(root: &Path, target: &Path, package: &str, lib: &str, p: &Platform)
     if !status.success() {
         return Err(format!("the {} build failed ({status})", p.triple));
     }
-    Ok(out_dir.join(p.triple).join("release").join(file))
+    Ok(out_dir.join(p.triple).join(dir).join(file))
 }
 
 fn loud(lines: &[String]) {

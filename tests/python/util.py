@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import os
 import subprocess
 from dataclasses import dataclass, asdict
 from pathlib import Path
@@ -17,7 +18,11 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "pilot_valve.fmu"
-SCENARIOS = ROOT / "target" / "release" / "scenarios"
+# The scenario runner the packaging built: target/release/, or the folder of the cargo profile
+# FMU_PROFILE names (scripts/quick-test.sh packages with FMU_PROFILE=quick), so that the tests
+# compare the FMU with the runner built from the same sources.
+_PROFILE = os.environ.get("FMU_PROFILE") or "release"
+SCENARIOS = ROOT / "target" / ("debug" if _PROFILE == "dev" else _PROFILE) / "scenarios"
 
 BAR = 1e5
 MM = 1e-3
