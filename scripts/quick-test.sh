@@ -30,8 +30,8 @@ CARGO="${CARGO:-cargo}"
 source tests/python/venv.sh
 source scripts/stages.sh # stage NAME CMD...: timed; the times in STAGE_TIMES
 
-# The Python tests of the loop (about 3 s): whole files, less the two S1 runs by fmpy's CVode
-# (about 1.3 s each; ./run-tests.sh runs them). The default experiment (FMI 2.0; FMI 3.0 in CS
+# The Python tests of the loop (2-4 s measured): whole files, less the tests of S1 integrated by
+# fmpy's CVode (FMI 2.0 and FMI 3.0, about 1.3 s each; ./run-tests.sh runs them). The default experiment (FMI 2.0; FMI 3.0 in CS
 # and ME), S1 with ramps against docs/model.md's figures and the Rust scenario runner, Model
 # Exchange (the description, the open steady valve's linearisation), S1 held in FMI 3.0 against
 # FMI 2.0 bit for bit, fmpy validate and fmutool on both FMUs, FMU states and tuning.
