@@ -24,6 +24,7 @@
 //! Selection, for iterating on one platform: `FMU_PLATFORMS=linux64` (comma-separated; FMI 2.0
 //! names, FMI 3.0 names or Rust targets) or `cargo run --release -p fmu-packaging --
 //! --platforms linux64`. Default: all. `FMU_CROSS_ROUTE=rustup|debian` forces one route.
+//! `FMU_PROFILE` builds with another cargo profile than release (`super::profile_args`).
 //!
 //! Every built binary is also copied to `target/fmu/binaries/<FMI 3.0 folder>/<id>.<ext>`,
 //! where the test scripts and the FMI 3.0 packaging find it.
@@ -296,7 +297,8 @@ fn route(p: &Platform) -> Result<Route, String> {
     }
 }
 
-/// `cargo build --release --lib -p <package>` for `p`; returns the file cargo wrote.
+/// `cargo build --release --lib -p <package>` for `p` (for the machine's own platform
+/// `--profile $FMU_PROFILE` where set); returns the file cargo wrote.
 fn build_one(
     root: &Path,
     target: &Path,
@@ -306,9 +308,14 @@ fn build_one(
     p: &Platform,
 ) -> Res<PathBuf> {
     let file = format!("{}{lib}{}", p.prefix, p.suffix);
+    let profile = super::profile_args();
+    let dir = super::profile_dir();
     if p.host {
-        super::cargo(root, &["build", "--release", "--lib", "-p", package])?;
-        return Ok(target.join("release").join(file));
+        let mut args: Vec<&str> = vec!["build"];
+        args.extend(profile.iter().map(String::as_str));
+        args.extend(["--lib", "-p", package]);
+        super::cargo(root, &args)?;
+        return Ok(target.join(dir).join(file));
     }
     if p.darwin {
         if std::env::var("FMU_CROSS_ROUTE").is_ok_and(|r| r == "debian") {
@@ -341,9 +348,7 @@ fn build_one(
     match route {
         Route::Rustup => {
             cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-            cmd.args([
-                "build",
-                "--release",
+            cmd.arg("build").args(&profile).args([
                 "--lib",
                 "-p",
                 package,
@@ -355,9 +360,7 @@ fn build_one(
         Route::DebianBuildStd => {
             out_dir = target.join("cross-debian-rust");
             cmd = Command::new(DEBIAN_CARGO);
-            cmd.args([
-                "build",
-                "--release",
+            cmd.arg("build").args(&profile).args([
                 "--lib",
                 "-p",
                 package,
@@ -386,7 +389,7 @@ fn build_one(
     if !status.success() {
         return Err(format!("the {} build failed ({status})", p.triple));
     }
-    Ok(out_dir.join(p.triple).join("release").join(file))
+    Ok(out_dir.join(p.triple).join(dir).join(file))
 }
 
 fn loud(lines: &[String]) {
