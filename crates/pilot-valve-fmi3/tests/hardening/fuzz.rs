@@ -676,13 +676,17 @@ impl Fuzz {
         }
         // The documented warnings (a call that succeeded): leaving the model's validity,
         // a set pressure above the rating. Otherwise the call is judged as fmi3OK.
+        // With logging off FMI 3.0 passes on only errors, so a warning's message is
+        // checked where logging is on.
         let status = if status == warning {
             assert!(
-                records.iter().any(|r| {
-                    r.status == warning
-                        && r.message.starts_with(name)
-                        && (r.message.contains("cavitate") || r.message.contains("rated pressure"))
-                }),
+                !logging
+                    || records.iter().any(|r| {
+                        r.status == warning
+                            && r.message.starts_with(name)
+                            && (r.message.contains("cavitate")
+                                || r.message.contains("rated pressure"))
+                    }),
                 "{ctx}: an undocumented warning: {records:?}"
             );
             OK
