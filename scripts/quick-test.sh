@@ -9,7 +9,8 @@
 #   rodas        unit tests, tests/solver, tests/options, tests/scalar
 #   valve        unit tests, tests/model (flow laws, terms against docs/model.md, Jacobian),
 #                tests/fmu (the adapter driven as a master drives it)
-#   fmi2_layer   unit tests, tests/layer;   fmi3_layer  unit tests, tests/layer, tests/header
+#   fmi_layer_core unit tests;   fmi2_layer unit tests, tests/layer;   fmi3_layer unit tests,
+#                tests/layer, tests/header
 #   pilot_valve, pilot_valve_fmi3   tests/c_api and tests/alloc (the valve's FMI 2.0 and 3.0
 #                binaries through their C functions, dlopen'ed)
 # Skips (./run-tests.sh runs them): valve tests/scenarios (S1 figures and the Radau5 oracle)
@@ -51,7 +52,7 @@ PYTEST_QUICK=(
 
 CARGO_QUICK=(
     --profile quick
-    -p rodas -p valve -p fmi2_layer -p fmi3_layer -p pilot_valve -p pilot_valve_fmi3
+    -p rodas -p valve -p fmi_layer_core -p fmi2_layer -p fmi3_layer -p pilot_valve -p pilot_valve_fmi3
     --lib --test solver --test options --test scalar --test model --test fmu --test layer
     --test header --test c_api --test alloc
 )
