@@ -243,7 +243,7 @@ fn assert_handled(name: &str, params: &[(u32, f64)], qp: f64, av: f64, h: f64) {
     assert!((o.last_time - 0.3).abs() < 1e-12);
 }
 
-const AV_OPEN: f64 = 2e-5;
+use valve::scenario::AV_OPEN;
 const QP_S1: f64 = 5e-4;
 
 #[test]

@@ -15,6 +15,7 @@
 //!
 //! `FUZZ_SEED` (default 0x5eed) and `FUZZ_SEQUENCES` (default 10000 in release, 2000 in debug) set the run.
 use crate::support::*;
+use valve::scenario::AV_OPEN;
 use fmi2_layer::types::*;
 use fmi_md::vars::{Causality, VarType, Variability};
 use std::ffi::{c_char, CString};
@@ -241,7 +242,7 @@ impl Fuzz {
                             // ordinary inputs
                             let vr = self.rng.pick(&[md::VR_av, md::VR_Qp, md::VR_Pt]);
                             let x = match vr {
-                                md::VR_av => self.rng.unit() * 2e-5,
+                                md::VR_av => self.rng.unit() * AV_OPEN,
                                 md::VR_Qp => self.rng.unit() * 1e-3,
                                 _ => self.rng.unit() * 1e5,
                             };
@@ -290,7 +291,7 @@ impl Fuzz {
                                         Expect::Error
                                     } else {
                                         let ordinary = match vr {
-                                            md::VR_av => x <= 2e-5,
+                                            md::VR_av => x <= AV_OPEN,
                                             md::VR_Qp => (0.0..=1e-3).contains(&x),
                                             _ => (0.0..=1e5).contains(&x),
                                         };

@@ -5,6 +5,7 @@
 //! return lands on the requested time.
 
 use crate::support::*;
+use valve::scenario::AV_OPEN;
 use std::sync::{Arc, Mutex};
 
 fn initialised(host: &Host, required: Option<&[u32]>, av: f64) -> fmi3Instance {
@@ -53,8 +54,8 @@ fn landing_run(av0: f64) -> Vec<u64> {
 #[test]
 fn a_passive_callback_changes_nothing_and_sees_every_internal_step() {
     let host = Host::new();
-    let plain = initialised(&host, None, 2e-5);
-    let watched = initialised(&host, Some(&[md::VR_P, md::VR_av]), 2e-5);
+    let plain = initialised(&host, None, AV_OPEN);
+    let watched = initialised(&host, Some(&[md::VR_P, md::VR_av]), AV_OPEN);
     let seen = Arc::new(Mutex::new(Vec::new()));
     let (p, s) = (Ptr(watched), seen.clone());
     host.on_update(move |u| {
@@ -67,7 +68,7 @@ fn a_passive_callback_changes_nothing_and_sees_every_internal_step() {
     // intermediate inputs act from the step's start): the watched run is the
     // library's landing integration of the same inputs, bit for bit; the plain
     // one may step past and interpolate, within the integration error.
-    assert_eq!(watched_bits, landing_run(2e-5), "bit for bit");
+    assert_eq!(watched_bits, landing_run(AV_OPEN), "bit for bit");
     for (a, b) in plain_bits.iter().zip(&watched_bits).step_by(7) {
         let (a, b) = (f64::from_bits(*a), f64::from_bits(*b));
         assert!((a - b).abs() < 1e-3 * 1e5, "P: {a} vs {b} Pa");
@@ -107,15 +108,15 @@ fn a_passive_callback_changes_nothing_and_sees_every_internal_step() {
 /// the ramp held per step).
 #[test]
 fn an_av_ramp_is_followed_inside_one_communication_step() {
-    let ramp = |t: f64| (2e-5 * (1.0 - t / 0.02)).clamp(0.0, 2e-5);
+    let ramp = |t: f64| (AV_OPEN * (1.0 - t / 0.02)).clamp(0.0, AV_OPEN);
     let host = Host::new();
-    let fine = initialised(&host, None, 2e-5);
+    let fine = initialised(&host, None, AV_OPEN);
     for k in 0..2000 {
         let t = k as f64 * 1e-5;
         assert_eq!(set(fine, md::VR_av, ramp(t)), OK);
         assert_eq!(step(fine, t, 1e-5).0, OK);
     }
-    let coarse = initialised(&host, Some(&[md::VR_av]), 2e-5);
+    let coarse = initialised(&host, Some(&[md::VR_av]), AV_OPEN);
     let p = Ptr(coarse);
     host.on_update(move |u| {
         let p = p;
@@ -123,7 +124,7 @@ fn an_av_ramp_is_followed_inside_one_communication_step() {
         Answer::Continue
     });
     assert_eq!(step(coarse, 0.0, 0.02), (OK, false, 0.02));
-    let held = initialised(&host, None, 2e-5);
+    let held = initialised(&host, None, AV_OPEN);
     assert_eq!(step(held, 0.0, 0.02).0, OK);
     let (pf, pc, ph) = (
         get(fine, md::VR_P),
@@ -148,7 +149,7 @@ fn an_av_ramp_is_followed_inside_one_communication_step() {
 #[test]
 fn early_return_lands_on_the_requested_time() {
     let host = Host::new();
-    let c = initialised(&host, Some(&[md::VR_P]), 2e-5);
+    let c = initialised(&host, Some(&[md::VR_P]), AV_OPEN);
     for k in 0..100 {
         assert_eq!(step(c, k as f64 * 1e-3, 1e-3).0, OK);
     }

@@ -22,6 +22,7 @@
 //! release, 500 in debug) set the run; `FUZZ_TRACE` prints every call.
 
 use crate::support::*;
+use valve::scenario::AV_OPEN;
 use fmi_md::vars::{Causality, Start, VarType, Variability};
 use std::ptr::{null, null_mut};
 use std::sync::{Arc, Mutex};
@@ -196,7 +197,7 @@ impl Fuzz {
     fn value_for(&mut self, vr: u32, sh: &Shadow) -> (f64, Expect, bool, bool) {
         let ordinary = self.rng.chance(0.6);
         let x = match (vr, ordinary) {
-            (v, true) if v == md::VR_av => self.rng.unit() * 2e-5,
+            (v, true) if v == md::VR_av => self.rng.unit() * AV_OPEN,
             (v, true) if v == md::VR_Qp => self.rng.unit() * 1e-3,
             (v, true) if v == md::VR_Pt => self.rng.unit() * 1e5,
             _ => match md::variable(vr).map(|v| v.start) {
@@ -750,7 +751,7 @@ fn wild_callback(host: &Host, c: fmi3Instance, seed: u64, violations: Violations
         };
         match rng.below(6) {
             0 => {
-                let av = rng.unit() * 2e-5;
+                let av = rng.unit() * AV_OPEN;
                 bad("set av", set(p.0, md::VR_av, av), OK);
             }
             1 => bad("set av NaN", set(p.0, md::VR_av, f64::NAN), ERROR),
