@@ -188,6 +188,11 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // The arguments are checked before any library is loaded.
+    if !args.me && args.native.is_none() {
+        eprintln!("--no-me with --native off: nothing to compare\n{USAGE}");
+        return ExitCode::from(2);
+    }
     let fmu_path = args.fmu.clone().unwrap_or_else(default_fmu);
     let libs = sundials::Cvode::load(args.cvode.as_deref())
         .and_then(|cv| fmu::Fmi2::load(&fmu_path).map(|api| (cv, api)));
@@ -207,10 +212,6 @@ fn main() -> ExitCode {
         (scenario::FULL_END, sweep, args.runs.unwrap_or(5))
     };
     let rtols = args.rtols.clone().unwrap_or(rtols);
-    if !args.me && args.native.is_none() {
-        eprintln!("--no-me with --native off: nothing to compare\n{USAGE}");
-        return ExitCode::from(2);
-    }
     let mut scenarios = scenario::all(t_end);
     if args.quick {
         scenarios.retain(|s| s.name == "S1" || s.name == "S1 315 bar");
