@@ -10,8 +10,10 @@
   Value references (each type has its own space in FMI 2.0; here they are unique anyway):
     Real   0-99    outputs: 0-6 the states P P1 P2 x vx y vy, 10-16 the flows
     Real 100-199   inputs av Qp Pt
-    Real 200-299   parameters, in docs/model.md section 8 table order (200 rho ... 238 zc)
-    Real 300-399   reserved for the state derivatives der(P) ... der(vy) (Model Exchange)
+    Real 200-299   parameters, in docs/model.md section 8 table order (200 rho ... 238 zc),
+                   then those appended later (239 p_set ... 242 s1)
+    Real 300-399   locals: the state derivatives der(P) ... der(vy) 300-306, der(z) 307
+                   (Model Exchange); 310 the state z (no output)
     Boolean 400-   steady_init
   ScalarVariable indices (ModelStructure) are positions in ModelVariables: new variables
   are appended at the end so that existing indices never change.
@@ -19,8 +21,8 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="pilot_valve"
-  guid="{8604eac7-6e83-4076-9fcb-73ba1ed2b4f6}"
-  description="Two-stage pilot operated relief valve (O. Gad, ASME JDSMC 135(1) 011011, 2013): main piston, conical pilot poppet, two damping orifices and a DCV bypass; 7 states, stiff, integrated by an internal Rodas4 solver"
+  guid="{25b38e09-e5ac-4af0-9500-19eba650f00d}"
+  description="Two-stage pilot operated relief valve (O. Gad, ASME JDSMC 135(1) 011011, 2013): main piston, conical pilot poppet, two damping orifices and a DCV bypass; 8 states, stiff, integrated by an internal Rodas4 solver"
   author="pilot_valve developers"
   version="0.1.0"
   copyright="pilot_valve developers, MIT OR Apache-2.0"
@@ -345,9 +347,9 @@
       <Real declaredType="Force" unit="N" start="0" min="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="vs" valueReference="216" causality="parameter" variability="fixed" initial="exact"
-      description="Friction regularisation velocity, Ff = Fc tanh(vx / vs), (14); must be > 0">
-      <Real declaredType="Velocity" unit="m/s" start="1e-4" min="0"/>
+    <ScalarVariable name="delta" valueReference="216" causality="parameter" variability="fixed" initial="exact"
+      description="Presliding displacement of the piston friction, dz/dt = vx - |vx| z / delta, Ff = Fc z / delta + s1 dz/dt, (14); must be > 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="1e-7" min="0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="d1" valueReference="217" causality="parameter" variability="fixed" initial="exact"
@@ -466,7 +468,8 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- State derivatives (Model Exchange), in the order of the state vector: the continuous
-         states of ModelStructure/Derivatives are P P1 P2 x vx y vy (indices 1-7). -->
+         states of ModelStructure/Derivatives are P P1 P2 x vx y vy (indices 1-7) and z (index 70,
+         appended with der(z) at index 71). -->
     <!-- index 58 -->
     <ScalarVariable name="der(P)" valueReference="300" causality="local" variability="continuous" initial="calculated"
       description="Time derivative of the state P, continuity (1)">
@@ -524,11 +527,28 @@
       description="Set the pilot precompression directly (yo = yo_screw, p_set and Q_set ignored) instead of solving it from p_set and Q_set">
       <Boolean start="false"/>
     </ScalarVariable>
+    <!-- The presliding friction of the main piston (docs/model.md section 6, (14)): its damping
+         s1, the state z (a local variable, the last of the state vector) and der(z). -->
+    <!-- index 69 -->
+    <ScalarVariable name="s1" valueReference="242" causality="parameter" variability="fixed" initial="exact"
+      description="Damping of the presliding motion of the piston friction, Ff = Fc z / delta + s1 dz/dt, (14); must be >= 0">
+      <Real declaredType="TranslationalDampingConstant" unit="N.s/m" start="2000" min="0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="z" valueReference="310" causality="local" variability="continuous" initial="calculated"
+      description="Presliding displacement of the piston friction, in [-delta, delta]: 0 at rest, +delta on the rising branch of a steady state, -delta on the falling branch, (14)">
+      <Real declaredType="Length" unit="m" displayUnit="mm" nominal="1e-7"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="der(z)" valueReference="307" causality="local" variability="continuous" initial="calculated"
+      description="Time derivative of the state z, dz/dt = vx - |vx| z / delta, (14)">
+      <Real unit="m/s" derivative="70"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <!-- Knowns of Outputs and Derivatives (FMI 2.0 section 2.2.8): the continuous states
-         (indices 1-7: P P1 P2 x vx y vy) and the inputs (15 av, 16 Qp, 17 Pt). The lists are
+         (indices 1-7: P P1 P2 x vx y vy; 70: z) and the inputs (15 av, 16 Qp, 17 Pt). The lists are
          the structural nonzeros of the exact Jacobians model::jacobian and
          model::output_jacobian (checked by the adapter's unit tests at states in every regime:
          seated, open, on the stroke stops, laminar and turbulent orifices). A state output
@@ -558,9 +578,10 @@
       <Unknown index="59" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="60" dependencies="2 3 6 7 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="61" dependencies="5" dependenciesKind="constant"/>
-      <Unknown index="62" dependencies="1 2 4 5 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 4 5 17 70" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="63" dependencies="7" dependenciesKind="constant"/>
       <Unknown index="64" dependencies="3 6 7 17" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="5 70" dependenciesKind="dependent dependent"/>
     </Derivatives>
     <!-- The initial values of the outputs and derivatives depend on every known (the rest
          state on Pt; with steady_init on all inputs and parameters): no dependencies attribute. -->
@@ -587,6 +608,8 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

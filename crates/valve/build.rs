@@ -21,7 +21,7 @@ fn main() {
     let declared = fmi_md::xml::Declared {
         params: table::PARAM_SPECS(),
         inputs: table::INPUT_SPECS(),
-        outputs: table::STATE_NAMES
+        outputs: table::STATE_NAMES[..table::N_OUTPUT_STATES]
             .iter()
             .chain(&table::FLOW_NAMES)
             .copied()

@@ -113,8 +113,8 @@ pub struct Unknown {
 }
 
 /// What a variable is in the model's own tables: the position in the table
-/// of its kind (parameters, inputs, outputs, states for `der(..)`, Boolean
-/// flags), in the model's order. The build binds every variable of the XML to
+/// of its kind (parameters, inputs, outputs, states for `der(..)` and for a
+/// state that is a local variable, Boolean flags), in the model's order. The build binds every variable of the XML to
 /// one and fails where the two disagree.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Bound {
@@ -122,6 +122,9 @@ pub enum Bound {
     Input(usize),
     Output(usize),
     Derivative(usize),
+    /// A continuous state that is no output (causality local): its index in
+    /// the state vector.
+    State(usize),
     Flag(usize),
 }
 

@@ -115,6 +115,14 @@ pub(crate) fn bind(
                     Bound::Flag(i)
                 })
             }
+            "local" if real && v.derivative.is_none() && !d.outputs.contains(&n) => {
+                position(d.states.iter().copied(), n).map(|i| {
+                    if v.variability != "continuous" {
+                        c.bad(format!("local state `{n}` must be continuous"));
+                    }
+                    Bound::State(i)
+                })
+            }
             "local" if real && v.derivative.is_some() => n
                 .strip_prefix("der(")
                 .and_then(|s| s.strip_suffix(')'))
@@ -158,9 +166,9 @@ pub(crate) fn bind(
         }
     }
     for s in &d.states {
-        if !d.outputs.contains(s) {
+        if !d.outputs.contains(s) && !seen.contains(*s) {
             c.bad(format!(
-                "state `{s}` is not one of the model's outputs (every state is an output here)"
+                "state `{s}` (declared by the model's code) is neither an output nor a local variable in the XML"
             ));
         }
     }

@@ -59,8 +59,9 @@ pub struct Declared {
     pub inputs: Vec<Row>,
     /// Real outputs, by name (their units and descriptions are the XML's).
     pub outputs: Vec<&'static str>,
-    /// The continuous states (each also an output); `der(<state>)` are the
-    /// Model Exchange derivatives.
+    /// The continuous states; `der(<state>)` are the Model Exchange
+    /// derivatives. A state that is not among `outputs` is a local variable
+    /// (causality local, continuous, the target of its derivative).
     pub states: Vec<&'static str>,
     /// Boolean fixed parameters with their defaults.
     pub flags: Vec<(&'static str, bool)>,

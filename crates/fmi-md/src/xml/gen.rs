@@ -224,6 +224,7 @@ pub fn generate(c: &Checked, xml_path: &str) -> String {
             Bound::Input(i) => format!("Bound::Input({i})"),
             Bound::Output(i) => format!("Bound::Output({i})"),
             Bound::Derivative(i) => format!("Bound::Derivative({i})"),
+            Bound::State(i) => format!("Bound::State({i})"),
             Bound::Flag(i) => format!("Bound::Flag({i})"),
         };
         writeln!(w, "        {} => Some({b}),", v.vr).unwrap();

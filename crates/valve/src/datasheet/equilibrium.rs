@@ -2,10 +2,11 @@
 //! remaining derivatives (continuity (1), (15), (17), the forces (7), (19)) zero.
 //!
 //! The Coulomb friction `Fc = Fpr + fc max(P1, 0)` of the main piston is taken
-//! with the sign of the motion that led to the state: on the rising branch (flow
-//! increasing, the piston opening) it closes, `Ff = +Fc`; on the falling branch
-//! it opens, `Ff = -Fc`; [`Branch::Static`] leaves it out (`Ff = Fc tanh(0) = 0`,
-//! the state a constant-input simulation of the regularised model settles in).
+//! with the sign of the motion that led to the state, by the presliding state:
+//! on the rising branch (flow increasing, the piston opening) `z = +delta`, so
+//! `Ff = +Fc` closes; on the falling branch `z = -delta`, `Ff = -Fc` opens;
+//! [`Branch::Static`] has `z = 0` and no friction force. `z` is fixed, not
+//! solved for: at `vx = 0` its derivative vanishes whatever its value.
 //!
 //! Newton on the five equations in the unknowns `(P, P1, P2, x, y)` with the
 //! model's exact Jacobian, scaled rows and unknowns, backtracking line search;
@@ -20,16 +21,16 @@ use std::fmt;
 /// Which sign the Coulomb friction takes in a steady state.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Branch {
-    /// Flow rising, piston opening: friction closes (`Ff = +Fc`).
+    /// Flow rising, piston opening: friction closes (`z = +delta`, `Ff = +Fc`).
     Rising,
-    /// Flow falling, piston closing: friction opens (`Ff = -Fc`).
+    /// Flow falling, piston closing: friction opens (`z = -delta`, `Ff = -Fc`).
     Falling,
-    /// No friction (`Ff = 0`): the equilibrium of the regularised model.
+    /// No friction force (`z = 0`, `Ff = 0`).
     Static,
 }
 
 impl Branch {
-    /// The sign of `Ff / Fc`.
+    /// The sign of `Ff / Fc`, `z / delta`.
     #[must_use]
     pub fn sign(self) -> f64 {
         match self {
@@ -141,26 +142,19 @@ impl<'a> Problem<'a> {
         }
     }
 
-    /// The residual `[dP, dP1, dP2, dvx, dvy]` at the state `x` (velocities zero),
-    /// with the branch's friction on the piston.
+    /// The residual `[dP, dP1, dP2, dvx, dvy]` at the state `x` (velocities zero,
+    /// `z` the branch's, as [`Self::solve`] sets them).
     fn residual(&self, x: &State) -> V5 {
         let f = model::derivatives(self.p, x, &self.u);
-        let mut r = V5::from_fn(|i, _| f[EQUATIONS[i]]);
-        let v = self.p.values();
-        r[3] -= self.sign * (v.Fpr + v.fc * x[idx::P1].max(0.0)) / v.ms;
-        r
+        V5::from_fn(|i, _| f[EQUATIONS[i]])
     }
 
-    /// The residual and its Jacobian with respect to the unknowns.
+    /// The residual and its Jacobian with respect to the unknowns (the friction
+    /// force `Fc z / delta` depends on `P1` through `Fc`).
     fn linearise(&self, x: &State) -> (V5, M5) {
         let j = model::jacobian(self.p, x, &self.u);
-        let v = self.p.values();
-        let mut r = V5::from_fn(|i, _| j.f[EQUATIONS[i]]);
-        r[3] -= self.sign * (v.Fpr + v.fc * x[idx::P1].max(0.0)) / v.ms;
-        let mut a = M5::from_fn(|i, k| j.dfdx[(EQUATIONS[i], UNKNOWNS[k])]);
-        if x[idx::P1] > 0.0 {
-            a[(3, 1)] -= self.sign * v.fc / v.ms;
-        }
+        let r = V5::from_fn(|i, _| j.f[EQUATIONS[i]]);
+        let a = M5::from_fn(|i, k| j.dfdx[(EQUATIONS[i], UNKNOWNS[k])]);
         (r, a)
     }
 
@@ -168,11 +162,13 @@ impl<'a> Problem<'a> {
         r.component_mul(&self.w).amax()
     }
 
-    /// Newton from `x` (velocities set to zero); the converged state or an error.
+    /// Newton from `x` (velocities set to zero, `z` to the branch's
+    /// `sign delta`); the converged state or an error.
     fn solve(&self, guess: &State) -> Result<State, EquilibriumError> {
         let mut x = *guess;
         x[idx::VX] = 0.0;
         x[idx::VY] = 0.0;
+        x[idx::Z] = self.sign * self.p.values().delta;
         let fail = |x: &State, reason| EquilibriumError {
             Qp: self.u.Qp,
             residual: self.norm(&self.residual(x)),
@@ -234,11 +230,14 @@ pub fn solve(
     Problem::new(p, Qp, branch).solve(guess)
 }
 
-/// The scaled residual of the state `x` at `Qp` on `branch` (0 at a steady state).
+/// The scaled residual of the state `x` at `Qp` on `branch` (0 at a steady state),
+/// with `z` taken as the branch's.
 #[must_use]
 pub fn residual_norm(p: &Params, Qp: f64, branch: Branch, x: &State) -> f64 {
     let pr = Problem::new(p, Qp, branch);
-    pr.norm(&pr.residual(x))
+    let mut x = *x;
+    x[idx::Z] = pr.sign * p.values().delta;
+    pr.norm(&pr.residual(&x))
 }
 
 /// A first steady state at `Qp` [m3/s] on `branch` with no guess at hand: Newton
@@ -246,7 +245,7 @@ pub fn residual_norm(p: &Params, Qp: f64, branch: Branch, x: &State) -> f64 {
 /// initialisation (Newton and pseudo-transient continuation from rest).
 pub fn first(p: &Params, Qp: f64, branch: Branch) -> Result<State, EquilibriumError> {
     let s = setting_of(p.values());
-    let cracked = State::from([s, s, s, 0.0, 0.0, 1e-6, 0.0]);
+    let cracked = State::from([s, s, s, 0.0, 0.0, 1e-6, 0.0, 0.0]);
     if let Ok(x) = solve(p, Qp, branch, &cracked) {
         return Ok(x);
     }

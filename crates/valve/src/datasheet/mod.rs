@@ -7,6 +7,8 @@
 //!   continuation in the pump flow.
 //! - [`characteristic`]: the static p-Q curves per setting, override, hysteresis,
 //!   main-stage opening, pilot flow and main-stage lift at rated flow.
+//! - [`hysteresis`]: the hysteresis of a flow ramp up and down through the
+//!   integrator, against the static figure (rising minus falling equilibrium).
 //! - [`stability`]: the least damping ratio and its frequency from the eigenvalues
 //!   of the exact Jacobian, friction as modelled and removed, over settings x flows.
 //! - [`nonlinear`]: a 1 % perturbation of a steady state simulated for 0.2 s:
@@ -30,6 +32,7 @@ mod cli;
 pub mod csv;
 pub mod dynamics;
 pub mod equilibrium;
+pub mod hysteresis;
 pub mod nonlinear;
 mod parallel;
 pub mod search;

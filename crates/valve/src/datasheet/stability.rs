@@ -3,9 +3,14 @@
 //! ratio `-Re(l)/|l|` and frequency `|Im(l)|/(2 pi)`.
 //!
 //! Each point is judged twice and the worse counts: with the friction term as
-//! modelled (at `vx = 0` the regularised friction `Fc tanh(vx/vs)` acts as a
-//! damper `Fc/vs` on the piston) and with it removed (`fc = Fpr = 0`: the main
-//! piston free); each on both the rising and the falling steady state.
+//! modelled (at `vx = 0` the presliding friction holds the piston: the bristle
+//! stiffness `Fc / delta` and the damping `s1`) and with it removed
+//! (`fc = Fpr = s1 = 0`: the main piston free); each on both the rising and the
+//! falling steady state.
+//!
+//! At a steady state `dz/dt = vx` (a held piston), so `x - z` is neutral: every
+//! `(x, z)` with the same net force is an equilibrium. Its eigenvalue, zero up to
+//! rounding, is no mode of the valve and is left out ([`mode_at`]).
 #![allow(non_snake_case)]
 
 use super::equilibrium::{self, Branch};
@@ -77,18 +82,33 @@ pub fn least_damped(ev: &[Complex<f64>]) -> Mode {
 }
 
 /// The least damped mode of the model `p` linearised at the state `x`, inputs
-/// of a steady state at `Qp` [m3/s]; `None` if the eigenvalues fail.
+/// of a steady state at `Qp` [m3/s], the neutral eigenvalue of the held piston
+/// left out ([`without_neutral`]); `None` if the eigenvalues fail.
 #[must_use]
 pub fn mode_at(p: &Params, x: &State, Qp: f64) -> Option<Mode> {
     let j = model::jacobian(p, x, &equilibrium::inputs(Qp));
-    eigenvalues(&j.dfdx).map(|ev| least_damped(&ev))
+    eigenvalues(&j.dfdx).map(|ev| least_damped(&without_neutral(&ev)))
 }
 
-/// `p` with the Coulomb friction removed (`fc = Fpr = 0`).
+/// The eigenvalues `ev` [1/s] without the one of least modulus: at a steady
+/// state (`vx = 0`) the rows of `dx/dt` and `dz/dt` are both `vx`, so the
+/// Jacobian is singular and that eigenvalue is the neutral direction `x - z`
+/// (zero up to rounding), not a mode of the valve.
+#[must_use]
+pub fn without_neutral(ev: &[Complex<f64>; N_STATES]) -> [Complex<f64>; N_STATES - 1] {
+    let k = (0..N_STATES)
+        .min_by(|&a, &b| ev[a].norm().total_cmp(&ev[b].norm()))
+        .unwrap_or(0);
+    std::array::from_fn(|i| ev[if i < k { i } else { i + 1 }])
+}
+
+/// `p` with the Coulomb friction removed (`fc = Fpr = 0`, and its presliding
+/// damping `s1 = 0`).
 pub fn frictionless(p: &Params) -> Result<Params, ParamError> {
     let mut v = *p.values();
     v.fc = 0.0;
     v.Fpr = 0.0;
+    v.s1 = 0.0;
     Params::new(v)
 }
 

@@ -10,9 +10,9 @@
 //!
 //! Semantics of fmi2GetDirectionalDerivative (FMI 2.0.4 section 2.1.9):
 //! - Model Exchange: knowns are the continuous states (value references of
-//!   `P` ... `vy`) and the inputs (`av`, `Qp`, `Pt`); unknowns are the state
-//!   derivatives `der(P)` ... `der(vy)` and the outputs (states and flows;
-//!   `d P / d P = 1`). Partial derivatives at the current `(t, x, u)`.
+//!   `P` ... `vy`, `z`) and the inputs (`av`, `Qp`, `Pt`); unknowns are the state
+//!   derivatives `der(P)` ... `der(z)`, the outputs (states and flows;
+//!   `d P / d P = 1`) and the state `z`. Partial derivatives at the current `(t, x, u)`.
 //! - Co-Simulation: knowns are the inputs only and unknowns the outputs only:
 //!   `dy = dh/du du` at the current communication point with the states
 //!   frozen (the direct feedthrough; the standard's CS use). States as knowns
@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 pub struct MeRun {
     /// fmi2SetTime [s] (the model is autonomous: kept for fmi2GetReal's sake).
     pub t: f64,
-    /// The continuous states `[P, P1, P2, x, vx, y, vy]` (SI).
+    /// The continuous states `[P, P1, P2, x, vx, y, vy, z]` (SI).
     pub x: State,
     /// The inputs `[av, Qp, Pt]` last set.
     pub inputs: Inputs,
@@ -37,7 +37,7 @@ pub struct MeRun {
     pub params: Params,
 }
 
-/// Value references of the states, in state-vector order (`P` ... `vy`).
+/// Value references of the states, in state-vector order (`P` ... `vy`, `z`).
 pub const STATE_VRS: [ValueReference; N_STATES] = [
     md::VR_P,
     md::VR_P1,
@@ -46,8 +46,9 @@ pub const STATE_VRS: [ValueReference; N_STATES] = [
     md::VR_vx,
     md::VR_y,
     md::VR_vy,
+    md::VR_z,
 ];
-/// Value references of the state derivatives `der(P)` ... `der(vy)`.
+/// Value references of the state derivatives `der(P)` ... `der(vy)`, `der(z)`.
 pub const DERIVATIVE_VRS: [ValueReference; N_STATES] = [
     md::VR_der_P,
     md::VR_der_P1,
@@ -56,6 +57,7 @@ pub const DERIVATIVE_VRS: [ValueReference; N_STATES] = [
     md::VR_der_vx,
     md::VR_der_y,
     md::VR_der_vy,
+    md::VR_der_z,
 ];
 /// Value references of the inputs, in Jacobian column order `[av, Qp, Pt]`.
 pub const INPUT_VRS: [ValueReference; N_INPUTS] = [md::VR_av, md::VR_Qp, md::VR_Pt];
@@ -80,7 +82,7 @@ pub fn nominals() -> [f64; N_STATES] {
     })
 }
 
-/// A column of the combined Jacobian `[d/dx | d/du]` (0..7 states, 7..10 inputs).
+/// A column of the combined Jacobian `[d/dx | d/du]` (the states, then the inputs).
 pub(super) fn known_column(vr: ValueReference, model_exchange: bool) -> Result<usize, ModelError> {
     if let Some(j) = INPUT_VRS.iter().position(|&r| r == vr) {
         return Ok(N_STATES + j);

@@ -8,7 +8,7 @@
 
 use super::values::lookup;
 use super::valve::{Run, Valve};
-use crate::model::{self, N_STATES};
+use crate::model::{self, N_OUTPUT_STATES, N_STATES};
 use fmi_core::{ModelError, ValueReference};
 use fmi_md::vars::{Bound, VarType};
 
@@ -39,11 +39,11 @@ impl Valve {
         };
         let (p, x, u, du) = (sim.params(), sim.state(), sim.inputs(), sim.input_rates());
         let f = model::derivatives(p, x, &u);
-        if i < N_STATES {
+        if i < N_OUTPUT_STATES {
             return Ok(f[i]);
         }
         let (_, hx, hu) = model::output_jacobian(p, x, &u);
-        let k = i - N_STATES;
+        let k = i - N_OUTPUT_STATES;
         let du = du.to_array();
         let along_x: f64 = (0..N_STATES).map(|j| hx[(k, j)] * f[j]).sum();
         let along_u: f64 = (0..du.len()).map(|m| hu[(k, m)] * du[m]).sum();

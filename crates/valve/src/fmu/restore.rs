@@ -4,16 +4,27 @@
 //! (The run state is one enum: a run of the wrong interface cannot be encoded.)
 
 use super::valve::{Run, Valve};
-use crate::model::{Inputs, PARAM_SPECS};
+use crate::model::{idx, Inputs, Params, State, PARAM_SPECS};
 use fmi_core::ModelError;
 
 fn finite(u: &Inputs) -> bool {
     u.to_array().iter().all(|x| x.is_finite())
 }
 
+/// How far past `delta` a stored presliding displacement `z` may lie [1]: the
+/// law keeps `|z| <= delta` and pulls a state outside back, but an integrator
+/// step (ours or a Model Exchange importer's) may end a little outside it; twice
+/// `delta` is far beyond that and still a state the law pulls back.
+pub const Z_RESTORE_LIMIT: f64 = 2.0;
+
+/// Every state finite and `|z| <= Z_RESTORE_LIMIT delta`.
+fn state_ok(x: &State, p: &Params) -> bool {
+    x.iter().all(|v| v.is_finite()) && x[idx::Z].abs() <= Z_RESTORE_LIMIT * p.values().delta
+}
+
 impl Valve {
     /// Every stored number finite, the inputs valid, the tolerance in (0, 1);
-    /// once initialised, the state finite and the parameters those in force
+    /// once initialised, the state finite with `|z| <= 2 delta` and the parameters those in force
     /// (the run's `Params` were re-validated by their `Deserialize`).
     pub(super) fn check_restored(&self) -> Result<(), ModelError> {
         let bad = |what: &str| Err(ModelError::error(format!("restored FMU state: {what}")));
@@ -35,8 +46,8 @@ impl Valve {
         match &self.run {
             Run::Setup(_) => {}
             Run::CoSimulation(sim) => {
-                if !sim.t().is_finite() || sim.state().iter().any(|x| !x.is_finite()) {
-                    return bad("time or state not finite");
+                if !sim.t().is_finite() || !state_ok(sim.state(), sim.params()) {
+                    return bad("time or state not finite, or |z| > 2 delta");
                 }
                 if !sim.is_consistent() {
                     return bad("the integrator is not at the communication point");
@@ -49,8 +60,8 @@ impl Valve {
                 }
             }
             Run::ModelExchange(m) => {
-                if !m.t.is_finite() || m.x.iter().any(|x| !x.is_finite()) {
-                    return bad("time or state not finite");
+                if !m.t.is_finite() || !state_ok(&m.x, &m.params) {
+                    return bad("time or state not finite, or |z| > 2 delta");
                 }
                 if m.inputs.validate().is_err() {
                     return bad("invalid inputs of the Model Exchange run");

@@ -6,7 +6,7 @@
 use super::md;
 use super::valve::{solve_yo, Run, Valve, NO_SLOPE};
 use crate::datasheet::set_pressure;
-use crate::model::{self, Inputs, Outputs, ParamValues, Params, State, N_STATES, PARAM_SPECS};
+use crate::model::{self, Inputs, Outputs, ParamValues, Params, State, N_OUTPUT_STATES, PARAM_SPECS};
 use fmi_core::{ModelError, Phase, ValueReference};
 use fmi_md::vars::{Bound, Causality, VarType, Variability, VariableInfo};
 
@@ -40,13 +40,13 @@ pub(super) fn lookup(
     }
 }
 
-/// Output `i` of the model's output list (the states, then the flows) at
-/// state `x` with flows `q`.
+/// Output `i` of the model's output list (the states that are outputs, then the
+/// flows) at state `x` with flows `q`.
 pub(super) fn output_value(i: usize, x: &State, q: &Outputs) -> f64 {
-    if i < N_STATES {
+    if i < N_OUTPUT_STATES {
         x[i]
     } else {
-        q.to_array()[i - N_STATES]
+        q.to_array()[i - N_OUTPUT_STATES]
     }
 }
 
@@ -66,6 +66,8 @@ impl Valve {
                 let (x, q) = self.state_and_flows()?;
                 Ok(output_value(i, &x, &q))
             }
+            // A state that is a local variable (z).
+            Bound::State(i) => Ok(self.state_and_flows()?.0[i]),
             Bound::Input(i) => Ok(self.current_inputs().to_array()[i]),
             // `yo` before initialisation: solved for the parameters set so far.
             Bound::Param(i) if v.causality == Causality::CalculatedParameter => {
@@ -100,7 +102,7 @@ impl Valve {
             Bound::Input(i) => self.set_input(i, value),
             Bound::Param(i) => self.set_parameter(v, i, value, phase),
             _ => Err(ModelError::error(format!(
-                "`{}` is an output of the FMU (computed, not settable)",
+                "`{}` is computed by the FMU (an output or a state), not settable by fmi2SetReal",
                 v.name
             ))),
         }

@@ -1,11 +1,12 @@
-//! The derivatives of the seven states (docs/model.md sections 5-7: continuity (1),
-//! (15), (17); motion (7), (19)) and the outputs, written once generic over
-//! [`Scalar`]: `f64` gives the right-hand side, `Dual<10>` its exact Jacobian
-//! with respect to the 7 states and 3 inputs in one pass.
+//! The derivatives of the eight states (docs/model.md sections 5-7: continuity (1),
+//! (15), (17); motion (7), (19); the presliding friction (14)) and the outputs,
+//! written once generic over [`Scalar`]: `f64` gives the right-hand side,
+//! `Dual<N_STATES + N_INPUTS>` its exact Jacobian with respect to the states and
+//! the 3 inputs in one pass.
 #![allow(non_snake_case)]
 
 use super::flow::{q1, q2, ql, qtp, qts, qv};
-use super::forces::{stop, Ff, Fjx, Fjy, Fx, Fy};
+use super::forces::{dz, stop, Ff, Fjx, Fjy, Fx, Fy};
 use super::geometry::{area_main, area_pilot, area_poppet};
 use super::params::Params;
 use super::state::{Inputs, Outputs, State, N_INPUTS, N_STATES};
@@ -14,7 +15,7 @@ use rodas::dual::{Dual, Scalar};
 
 /// Number of outputs of [`outputs_generic`] (the fields of [`Outputs`]).
 pub const N_OUTPUTS: usize = 7;
-/// Seeds of the one-pass Jacobian: 7 states, then 3 inputs.
+/// Seeds of the one-pass Jacobian: the states, then 3 inputs.
 const NS: usize = N_STATES + N_INPUTS;
 
 /// The flows [m3/s] at `(x, u)`, and the areas needed by the forces.
@@ -31,7 +32,7 @@ struct Flows<S> {
 
 #[inline(always)]
 fn flows<S: Scalar>(p: &Params, x: &[S; N_STATES], u: &[S; N_INPUTS]) -> Flows<S> {
-    let [P, P1, P2, xp, _vx, y, _vy] = *x;
+    let [P, P1, P2, xp, _vx, y, _vy, _z] = *x;
     let [av, _Qp, Pt] = *u;
     let as_ = area_main(p, xp);
     let app = area_pilot(p, y);
@@ -48,8 +49,8 @@ fn flows<S: Scalar>(p: &Params, x: &[S; N_STATES], u: &[S; N_INPUTS]) -> Flows<S
     }
 }
 
-/// `dx/dt` for the state `x = [P, P1, P2, x, vx, y, vy]` and inputs `u = [av, Qp, Pt]`.
-/// The one place where (1), (15), (17), (7) and (19) are written.
+/// `dx/dt` for the state `x = [P, P1, P2, x, vx, y, vy, z]` and inputs `u = [av, Qp, Pt]`.
+/// The one place where (1), (15), (17), (7), (19) and the presliding law of (14) are written.
 #[inline(always)]
 pub fn derivatives_generic<S: Scalar>(
     p: &Params,
@@ -57,7 +58,7 @@ pub fn derivatives_generic<S: Scalar>(
     u: &[S; N_INPUTS],
 ) -> [S; N_STATES] {
     let d = &p.d;
-    let [P, P1, P2, xp, vx, y, vy] = *x;
+    let [P, P1, P2, xp, vx, y, vy, z] = *x;
     let [_av, Qp, Pt] = *u;
     let f = flows(p, x, u);
     // Each cavity's stiffness B / volume depends on a position only: written as a
@@ -68,16 +69,18 @@ pub fn derivatives_generic<S: Scalar>(
     let dP1 = (f.Q1 + vx * d.As - f.Q2) * ((xp * -d.As + p.V1).recip() * p.B);
     // (17) second cavity, pilot [choice: displacement term as in (1), (15)]
     let dP2 = (f.Q2 - f.Qtp - vy * d.aP0) * ((y * d.aP0 + p.V2).recip() * p.B);
+    // (14) presliding friction [choice]
+    let dz = dz(p, vx, z);
     // (7) main piston
     let Frx = stop(xp, vx, 0.0, p.xmax, p.kc, d.cx);
     let Fmain =
-        (P - P1) * d.As - (xp + p.xoo) * p.kx - Fx(p, vx) - Ff(p, vx, P1) - Fjx(p, f.as_, P - Pt)
+        (P - P1) * d.As - (xp + p.xoo) * p.kx - Fx(p, vx) - Ff(p, P1, z, dz) - Fjx(p, f.as_, P - Pt)
             + Frx;
     // (19) pilot poppet, spring chamber drained to tank
     let aP = area_poppet(p, y);
     let Fry = stop(y, vy, 0.0, p.ymax, p.kc, d.cyc);
     let Fpilot = (P2 - Pt) * aP - (y + p.yo) * p.ky - Fy(p, aP, vy) - Fjy(p, f.app, P2 - Pt) + Fry;
-    [dP, dP1, dP2, vx, Fmain * d.inv_ms, vy, Fpilot * d.inv_my]
+    [dP, dP1, dP2, vx, Fmain * d.inv_ms, vy, Fpilot * d.inv_my, dz]
 }
 
 /// The outputs `[Q1, Q2, Qv, Qts, Qtp, Ql, Qrv]` (the field order of [`Outputs`]) [m3/s].
@@ -139,7 +142,7 @@ pub struct Jacobians {
     pub dfdu: SMatrix<f64, N_STATES, N_INPUTS>,
 }
 
-/// [`derivatives`] and its Jacobians in one pass of `Dual<10>`.
+/// [`derivatives`] and its Jacobians in one pass of `Dual<N_STATES + N_INPUTS>`.
 #[must_use]
 pub fn jacobian(p: &Params, x: &State, u: &Inputs) -> Jacobians {
     let (xd, ud) = seeded(x, u);
@@ -159,12 +162,12 @@ pub struct JacobianAlong {
     pub dfdu_du: State,
 }
 
-/// Seeds of [`jacobian_along`]: 7 states, then one input direction.
+/// Seeds of [`jacobian_along`]: the states, then one input direction.
 const NA: usize = N_STATES + 1;
 
-/// [`derivatives`], `df/dx` and `(df/du) du` in one pass of `Dual<8>` (7 state seeds
-/// and one seed along `du`): what the integrator needs each step, with two lanes
-/// fewer than [`jacobian`]'s full `df/du` (`Dual<10>`).
+/// [`derivatives`], `df/dx` and `(df/du) du` in one pass of `Dual<N_STATES + 1>` (a
+/// seed per state and one along `du`): what the integrator needs each step, with two
+/// lanes fewer than [`jacobian`]'s full `df/du`.
 #[must_use]
 pub fn jacobian_along(p: &Params, x: &State, u: &Inputs, du: &Inputs) -> JacobianAlong {
     let ua = u.to_array();
@@ -183,7 +186,7 @@ pub fn jacobian_along(p: &Params, x: &State, u: &Inputs, du: &Inputs) -> Jacobia
     }
 }
 
-/// The outputs and their Jacobians `d(outputs)/dx` (7x7), `d(outputs)/du` (7x3);
+/// The outputs and their Jacobians `d(outputs)/dx` (7 x N_STATES), `d(outputs)/du` (7x3);
 /// rows in [`Outputs`] field order.
 #[must_use]
 pub fn output_jacobian(
@@ -211,15 +214,15 @@ pub fn output_jacobian(
 }
 
 #[inline(always)]
-fn split(
-    r: &[Dual<NS>; 7],
+fn split<const R: usize>(
+    r: &[Dual<NS>; R],
 ) -> (
-    nalgebra::SVector<f64, 7>,
-    SMatrix<f64, 7, N_STATES>,
-    SMatrix<f64, 7, N_INPUTS>,
+    nalgebra::SVector<f64, R>,
+    SMatrix<f64, R, N_STATES>,
+    SMatrix<f64, R, N_INPUTS>,
 ) {
-    let v = nalgebra::SVector::<f64, 7>::from_fn(|i, _| r[i].re);
-    let dx = SMatrix::<f64, 7, N_STATES>::from_fn(|i, j| r[i].eps[j]);
-    let du = SMatrix::<f64, 7, N_INPUTS>::from_fn(|i, j| r[i].eps[N_STATES + j]);
+    let v = nalgebra::SVector::<f64, R>::from_fn(|i, _| r[i].re);
+    let dx = SMatrix::<f64, R, N_STATES>::from_fn(|i, j| r[i].eps[j]);
+    let du = SMatrix::<f64, R, N_INPUTS>::from_fn(|i, j| r[i].eps[N_STATES + j]);
     (v, dx, du)
 }

@@ -26,7 +26,7 @@ pub const FIRST_SET: ParamValues = ParamValues {
     Ls: 15e-3,
     fc: 1e-6,
     Fpr: 0.0,
-    vs: 1e-4,
+    delta: 1e-7,
     d1: 1.0e-3,
     L1: 3e-3,
     d2: 0.8e-3,
@@ -53,4 +53,5 @@ pub const FIRST_SET: ParamValues = ParamValues {
     p_set: 100e5,
     Q_set: super::Q_SET_DEFAULT,
     yo_screw: 2e-3,
+    s1: 2000.0,
 };

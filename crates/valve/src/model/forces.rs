@@ -31,12 +31,35 @@ pub fn Fx<S: Scalar>(p: &Params, vx: S) -> S {
     vx * (vx.abs() * p.d.fx2 + p.d.fx1)
 }
 
-/// (14) Coulomb friction `Fc = Fpr + fc max(P1, 0)` against the motion, regularised
-/// [choice]: `Ff = Fc tanh(vx / vs)`; `vx` [m/s], `P1` [Pa].
+/// (14) the rate of the presliding displacement [m/s] [choice]:
+/// `dz/dt = vx - |vx| z / delta`, for the piston velocity `vx` [m/s] and the
+/// presliding displacement `z` [m]. `z` tends to `delta sign(vx)` while the piston
+/// slides and stays where it is while it rests. At exactly `vx = 0` the derivative
+/// of `|vx|` is taken as 0: the linearisation of a held piston (`dz/dt = vx`), the
+/// one a steady state's damping ratio needs.
 #[inline(always)]
 #[must_use]
-pub fn Ff<S: Scalar>(p: &Params, vx: S, P1: S) -> S {
-    (P1.max0() * p.fc + p.Fpr) * (vx / p.vs).tanh()
+pub fn dz<S: Scalar>(p: &Params, vx: S, z: S) -> S {
+    let r = vx.re();
+    let abs_vx = if r > 0.0 {
+        vx
+    } else if r < 0.0 {
+        -vx
+    } else {
+        S::cst(0.0)
+    };
+    vx - abs_vx * z * p.d.inv_delta
+}
+
+/// (14) Coulomb friction `Fc = Fpr + fc max(P1, 0)` against the motion, by the
+/// presliding law [choice]: `Ff = Fc z / delta + s1 dz/dt` [N], for `P1` [Pa], the
+/// presliding displacement `z` [m] and its rate `dz` [m/s] from [`dz`]. Sliding:
+/// `Fc sign(vx)`; at rest any value in `[-Fc, Fc]` (it holds the piston). No
+/// division by `Fc`: finite where `Fc = 0`.
+#[inline(always)]
+#[must_use]
+pub fn Ff<S: Scalar>(p: &Params, P1: S, z: S, dz: S) -> S {
+    (P1.max0() * p.fc + p.Fpr) * z * p.d.inv_delta + dz * p.s1
 }
 
 /// Main stage jet reaction, closing, the form of (21) [choice]:

@@ -4,7 +4,7 @@
 //! Where to find an equation: flow laws and flows [`flow`] (docs/model.md 3, paper
 //! (2)-(5), (16), (18)); areas [`geometry`] (docs/model.md 4, (22), (23)); forces
 //! [`forces`] (docs/model.md 6-7, (7)-(9), (14), (19)-(21)); the derivatives of the
-//! seven states [`equations`] (continuity (1), (15), (17), motion (7), (19)).
+//! eight states [`equations`] (continuity (1), (15), (17), motion (7), (19)).
 
 pub mod equations;
 mod first_set;
@@ -24,7 +24,7 @@ pub use first_set::FIRST_SET;
 pub use params::{ParamError, ParamSpec, ParamValues, Params, PARAM_SPECS};
 pub use state::{
     idx, rest_state, InputError, Inputs, Outputs, State, FLOW_NAMES, INPUT_SPECS, N_INPUTS,
-    N_STATES, STATE_NAMES,
+    N_OUTPUT_STATES, N_STATES, STATE_NAMES,
 };
 pub use steady::{steady_init, SteadyError};
 pub use variables::{FLAGS, P_SET_MAX, Q_SET_DEFAULT, Q_SET_MAX, RATED_PRESSURE, YO_DEFAULT, YO_MAX};

@@ -7,12 +7,13 @@ use serde::{Deserialize, Serialize};
 const _: () = assert!(STATE_NAMES.len() == N_STATES);
 
 /// Number of states.
-pub const N_STATES: usize = 7;
+pub const N_STATES: usize = 8;
 /// Number of inputs.
 pub const N_INPUTS: usize = Inputs::LEN;
-/// The state vector `[P, P1, P2, x, vx, y, vy]` in [Pa, Pa, Pa, m, m/s, m, m/s].
+/// The state vector `[P, P1, P2, x, vx, y, vy, z]` in [Pa, Pa, Pa, m, m/s, m, m/s, m]
+/// (`z`: the presliding displacement of the piston friction, (14)).
 pub type State = SVector<f64, N_STATES>;
-pub use super::variables::{Inputs, FLOW_NAMES, INPUT_SPECS, STATE_NAMES};
+pub use super::variables::{Inputs, FLOW_NAMES, INPUT_SPECS, N_OUTPUT_STATES, STATE_NAMES};
 
 /// Indices into [`State`].
 pub mod idx {
@@ -23,6 +24,7 @@ pub mod idx {
     pub const VX: usize = 4;
     pub const Y: usize = 5;
     pub const VY: usize = 6;
+    pub const Z: usize = 7;
 }
 
 /// An input that is not finite, or a negative `av`.
@@ -62,10 +64,11 @@ impl Outputs {
     }
 }
 
-/// The rest state of docs/model.md section 8: `P = P1 = P2 = Pt`, `x = y = vx = vy = 0`.
+/// The rest state of docs/model.md section 8: `P = P1 = P2 = Pt`, `x = y = vx = vy = 0`,
+/// `z = 0`.
 #[must_use]
 pub fn rest_state(u: &Inputs) -> State {
-    State::from([u.Pt, u.Pt, u.Pt, 0.0, 0.0, 0.0, 0.0])
+    State::from([u.Pt, u.Pt, u.Pt, 0.0, 0.0, 0.0, 0.0, 0.0])
 }
 
 impl Inputs {

@@ -1,5 +1,13 @@
 //! Steady-state initialisation (docs/model.md section 8): the state where all
-//! derivatives vanish for given inputs.
+//! derivatives vanish for given inputs, on the rising branch.
+//!
+//! At rest the presliding friction (14) holds a band of equilibria: with `vx = 0`
+//! every `z` in `[-delta, delta]` has `dz/dt = 0`, and the force balance fixes
+//! only `x` for the friction force `Fc z / delta` chosen. The one returned has
+//! `z = +delta` (friction against the opening, `Ff = +Fc`): the rising branch of
+//! docs/model.md section 10, on which the set pressure `p_set` is defined. The
+//! problem solved is therefore `f(x, u) = 0` with the row of `dz/dt` replaced by
+//! `delta - z` (the other rows give `vx = 0`, so `dz/dt` vanishes with it).
 //!
 //! Newton on `f(x, u) = 0` with the exact Jacobian, in scaled variables and with
 //! a backtracking line search; where Newton stalls (far from the solution, or
@@ -8,9 +16,9 @@
 //! towards the attracting equilibrium, and Newton finishes.
 #![allow(non_snake_case)]
 
-use super::equations::{derivatives, jacobian};
+use super::equations;
 use super::params::Params;
-use super::state::{Inputs, State, N_STATES};
+use super::state::{idx, Inputs, State, N_STATES};
 use nalgebra::SMatrix;
 use std::fmt;
 
@@ -69,15 +77,33 @@ impl Scaling {
             p.ms / fxs,
             1.0 / vel,
             p.my / fys,
+            1.0 / p.delta,
         ]);
-        let s = State::from([1e7, 1e7, 1e7, 1e-4, vel, 1e-4, vel]);
+        let s = State::from([1e7, 1e7, 1e7, 1e-4, vel, 1e-4, vel, p.delta]);
         Scaling { w, s }
     }
 }
 
+/// The residual of the rising-branch steady problem: `dx/dt` with the row of
+/// `dz/dt` replaced by `delta - z` [m].
+fn derivatives(p: &Params, x: &State, u: &Inputs) -> State {
+    let mut f = equations::derivatives(p, x, u);
+    f[idx::Z] = p.delta - x[idx::Z];
+    f
+}
+
+/// [`derivatives`] and its Jacobian (the row of `z`: `-1` on `z`).
+fn jacobian(p: &Params, x: &State, u: &Inputs) -> equations::Jacobians {
+    let mut j = equations::jacobian(p, x, u);
+    j.f[idx::Z] = p.delta - x[idx::Z];
+    j.dfdx.row_mut(idx::Z).fill(0.0);
+    j.dfdx[(idx::Z, idx::Z)] = -1.0;
+    j
+}
+
 /// `max_i |W_i f_i|`: flow imbalance of each cavity over `|Qp| + 1e-5` m3/s,
 /// velocity over 1e-3 m/s, net force over the force of 1e7 Pa on `As` (piston)
-/// or `aP0` (poppet).
+/// or `aP0` (poppet), and `z` off `+delta` over `delta`.
 #[must_use]
 pub fn scaled_residual(p: &Params, u: &Inputs, x: &State) -> f64 {
     let sc = Scaling::new(p, u);
@@ -177,9 +203,11 @@ fn ptc(
     }
 }
 
-/// The equilibrium `f(x, u) = 0` (all derivatives zero) near `guess`: Newton with
-/// the exact Jacobian, falling back to pseudo-transient continuation from
-/// `guess`, then Newton again. Converged when [`scaled_residual`] <= 1e-10.
+/// The equilibrium `f(x, u) = 0` (all derivatives zero) near `guess` on the rising
+/// branch (`z = +delta`, the friction against the opening; see the module
+/// documentation): Newton with the exact Jacobian, falling back to
+/// pseudo-transient continuation from `guess`, then Newton again. Converged when
+/// [`scaled_residual`] <= 1e-10.
 pub fn steady_init(p: &Params, u: &Inputs, guess: &State) -> Result<State, SteadyError> {
     let fail = |x: &State, iterations, reason: &str| SteadyError {
         residual: scaled_residual(p, u, x),

@@ -33,7 +33,7 @@ named_values! {
         Ls = 15e-3, "m", Positive, fixed, "Piston sealing length, damping force (8)-(9); must be > 0";
         fc = 1e-6, "m2", NonNegative, fixed, "Coulomb friction per unit P1, Fc = Fpr + fc max(P1, 0), (14); must be >= 0";
         Fpr = 0.0, "N", NonNegative, fixed, "Seal preload friction, (14); must be >= 0";
-        vs = 1e-4, "m/s", Positive, fixed, "Friction regularisation velocity, Ff = Fc tanh(vx / vs), (14); must be > 0";
+        delta = 1e-7, "m", Positive, fixed, "Presliding displacement of the piston friction, dz/dt = vx - |vx| z / delta, Ff = Fc z / delta + s1 dz/dt, (14); must be > 0";
         d1 = 0.95e-3, "m", Positive, fixed, "Damping orifice 1 diameter, (2); must be > 0";
         L1 = 5e-3, "m", Positive, fixed, "Damping orifice 1 length, (2); must be > 0";
         d2 = 2e-3, "m", Positive, fixed, "Damping orifice 2 diameter, (16); must be > 0";
@@ -59,6 +59,7 @@ named_values! {
         p_set = 100e5, "Pa", PositiveUpTo(P_SET_MAX), tunable, "Set pressure: the static inlet pressure (gauge, Pt = 0) at which the valve passes Q_set on the rising branch; sets yo; tunable; in (0, 630 bar], above the rated 315 bar with a warning";
         Q_set = Q_SET_DEFAULT, "m3/s", PositiveUpTo(Q_SET_MAX), tunable, "Reference flow of the set pressure p_set (1 L/min); tunable; in (0, 600 L/min]";
         yo_screw = YO_DEFAULT, "m", NonNegativeUpTo(YO_MAX), tunable, "Pilot spring precompression where set_by_screw is true (then yo = yo_screw and p_set is ignored), (19); tunable; in [0, 20 mm]";
+        s1 = 2000.0, "N.s/m", NonNegative, fixed, "Damping of the presliding motion of the piston friction, Ff = Fc z / delta + s1 dz/dt, (14); must be >= 0";
     }
 }
 
@@ -73,8 +74,13 @@ named_values! {
     }
 }
 
-/// The states, in state-vector order (each is also an output).
-pub const STATE_NAMES: [&str; 7] = ["P", "P1", "P2", "x", "vx", "y", "vy"];
+/// The states, in state-vector order: the first [`N_OUTPUT_STATES`] are also
+/// outputs; the presliding displacement `z` of the piston friction, appended
+/// last, is a local variable.
+pub const STATE_NAMES: [&str; 8] = ["P", "P1", "P2", "x", "vx", "y", "vy", "z"];
+
+/// How many of [`STATE_NAMES`] (the first) are outputs.
+pub const N_OUTPUT_STATES: usize = 7;
 
 /// The flows, in the order of `Outputs::to_array` (outputs after the states).
 pub const FLOW_NAMES: [&str; 7] = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"];
