@@ -110,7 +110,7 @@ fn model_exchange_jacobian_equals_finite_differences_at_a_moving_state() {
     let host = Host::new();
     let c = me_running(&host, &[(md::VR_av, 2e-6), (md::VR_Pt, 1e5)], false);
     assert_eq!(
-        set_states(c, &[95e5, 93e5, 92e5, 1.2e-3, 0.02, 1.5e-4, -3e-3]),
+        set_states(c, &[95e5, 93e5, 92e5, 1.2e-3, 0.02, 1.5e-4, -3e-3, 0.5e-7]),
         OK
     );
     let worst = check_against_fd(c, 1e-5);

@@ -14,7 +14,7 @@ fn an_importers_calling_sequence_and_the_values_it_gets() {
     assert!(!c.is_null());
     unsafe {
         // Nominals are available right after instantiation.
-        assert_eq!(nominals(c), [1e7, 1e7, 1e7, 1e-4, 1e-2, 1e-4, 1e-2]);
+        assert_eq!(nominals(c), [1e7, 1e7, 1e7, 1e-4, 1e-2, 1e-4, 1e-2, 1e-7]);
         assert_eq!(
             fmi2SetupExperiment(c, fmi2False, 0.0, 0.25, fmi2False, 0.0),
             OK
@@ -22,7 +22,7 @@ fn an_importers_calling_sequence_and_the_values_it_gets() {
         assert_eq!(set(c, md::VR_Pt, 1e5), OK);
         assert_eq!(fmi2EnterInitializationMode(c), OK);
         // Initialization mode: the initial (rest) state, and no derivatives yet.
-        assert_eq!(states(c), [1e5, 1e5, 1e5, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(states(c), [1e5, 1e5, 1e5, 0.0, 0.0, 0.0, 0.0, 0.0]);
         let mut d = [0.0; NX];
         assert_eq!(fmi2GetDerivatives(c, d.as_mut_ptr(), NX), ERROR);
         assert!(logged(
@@ -86,7 +86,7 @@ fn an_importers_calling_sequence_and_the_values_it_gets() {
         ));
 
         // Continuous-time mode: time, states, inputs in; derivatives and outputs out.
-        let x = [100e5, 96e5, 95e5, 1e-3, 0.01, 1e-4, -0.002];
+        let x = [100e5, 96e5, 95e5, 1e-3, 0.01, 1e-4, -0.002, 0.5e-7];
         assert_eq!(fmi2SetTime(c, 0.3), OK);
         assert_eq!(set_states(c, &x), OK);
         assert_eq!(set(c, md::VR_av, 2e-6), OK);
@@ -139,24 +139,24 @@ fn an_importers_calling_sequence_and_the_values_it_gets() {
 fn wrong_nx_null_arrays_and_non_finite_states_are_errors_that_change_nothing() {
     let host = Host::new();
     let c = me_running(&host, &[], false);
-    let x = [50e5, 49e5, 48e5, 1e-3, 0.0, 1e-4, 0.0];
+    let x = [50e5, 49e5, 48e5, 1e-3, 0.0, 1e-4, 0.0, 1e-7];
     assert_eq!(set_states(c, &x), OK);
     unsafe {
-        let mut buf = [0.0; 8];
+        let mut buf = [0.0; NX + 1];
         assert_eq!(fmi2GetDerivatives(c, buf.as_mut_ptr(), 6), ERROR);
         assert!(logged(
             &host,
             3,
-            "nx = 6, but the model has 7 continuous states"
+            "nx = 6, but the model has 8 continuous states"
         ));
-        assert_eq!(fmi2GetContinuousStates(c, buf.as_mut_ptr(), 8), ERROR);
+        assert_eq!(fmi2GetContinuousStates(c, buf.as_mut_ptr(), NX + 1), ERROR);
         assert_eq!(
             fmi2GetNominalsOfContinuousStates(c, buf.as_mut_ptr(), 0),
             ERROR
         );
-        assert_eq!(fmi2SetContinuousStates(c, buf.as_ptr(), 8), ERROR);
+        assert_eq!(fmi2SetContinuousStates(c, buf.as_ptr(), NX + 1), ERROR);
         assert_eq!(fmi2SetContinuousStates(c, null(), NX), ERROR);
-        assert!(logged(&host, 3, "`x` is NULL but its length is 7"));
+        assert!(logged(&host, 3, "`x` is NULL but its length is 8"));
         assert_eq!(fmi2GetDerivatives(c, null_mut(), NX), ERROR);
         let mut bad = x;
         bad[4] = f64::NAN;
@@ -251,7 +251,7 @@ fn steady_init_is_an_equilibrium_and_reset_keeps_model_exchange() {
 fn fmu_states_restore_states_inputs_and_mode_and_do_not_cross_fmu_types() {
     let host = Host::new();
     let c = me_running(&host, &[], false);
-    let x = [80e5, 79e5, 78e5, 2e-3, 0.1, 2e-4, 0.01];
+    let x = [80e5, 79e5, 78e5, 2e-3, 0.1, 2e-4, 0.01, -0.3e-7];
     assert_eq!(set_states(c, &x), OK);
     assert_eq!(set(c, md::VR_av, 1e-6), OK);
     unsafe {

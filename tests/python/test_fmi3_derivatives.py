@@ -62,7 +62,7 @@ def check(m, unknowns, knowns, scales, rel=1e-5):
 
 def test_model_exchange_jacobian_both_ways_against_finite_differences():
     for label, kw, x in [
-        ("moving", dict(av=2e-6, Pt=1e5), [95e5, 93e5, 92e5, 1.2e-3, 0.02, 1.5e-4, -3e-3]),
+        ("moving", dict(av=2e-6, Pt=1e5), [95e5, 93e5, 92e5, 1.2e-3, 0.02, 1.5e-4, -3e-3, 0.5e-7]),
         ("open steady", dict(steady_init=True), None),
     ]:
         m = fmi3util.Model3(**kw)

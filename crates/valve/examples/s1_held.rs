@@ -9,7 +9,7 @@
 use differential_equations::prelude::*;
 use rodas::solver::levers;
 use std::time::Instant;
-use valve::model::{self, idx, Inputs, Params, State};
+use valve::model::{self, idx, Inputs, Params, State, N_STATES};
 use valve::scenario::{self, InputMode, RunSpec};
 
 /// The held inputs of the interval starting at `t` (as a master without derivatives sets
@@ -27,15 +27,15 @@ struct HeldOde {
     u: Inputs,
 }
 
-impl ODE<f64, [f64; 7]> for HeldOde {
-    fn diff(&self, _t: f64, y: &[f64; 7], dydt: &mut [f64; 7]) {
+impl ODE<f64, [f64; N_STATES]> for HeldOde {
+    fn diff(&self, _t: f64, y: &[f64; N_STATES], dydt: &mut [f64; N_STATES]) {
         let f = model::derivatives(&self.params, &State::from(*y), &self.u);
         dydt.copy_from_slice(f.as_slice());
     }
-    fn jacobian(&self, _t: f64, y: &[f64; 7], j: &mut Matrix<f64>) {
+    fn jacobian(&self, _t: f64, y: &[f64; N_STATES], j: &mut Matrix<f64>) {
         let jac = model::jacobian(&self.params, &State::from(*y), &self.u);
-        for r in 0..7 {
-            for c in 0..7 {
+        for r in 0..N_STATES {
+            for c in 0..N_STATES {
                 j[(r, c)] = jac.dfdx[(r, c)];
             }
         }
@@ -44,9 +44,9 @@ impl ODE<f64, [f64; 7]> for HeldOde {
 
 /// Radau5 at rtol `REF_RTOL` (env, default 1e-8) with fixed tight absolute tolerances,
 /// one solve per communication step (its end point exact, no interpolation).
-fn reference(params: Params, n: usize, dt: f64) -> Vec<[f64; 7]> {
-    let atol = [1e-5, 1e-5, 1e-5, 1e-14, 1e-12, 1e-14, 1e-12];
-    let mut y: [f64; 7] = model::rest_state(&held(0.0)).into();
+fn reference(params: Params, n: usize, dt: f64) -> Vec<[f64; N_STATES]> {
+    let atol = [1e-5, 1e-5, 1e-5, 1e-14, 1e-12, 1e-14, 1e-12, 1e-16];
+    let mut y: [f64; N_STATES] = model::rest_state(&held(0.0)).into();
     let mut out = vec![y];
     for k in 0..n {
         let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
@@ -70,7 +70,7 @@ fn reference(params: Params, n: usize, dt: f64) -> Vec<[f64; 7]> {
 }
 
 /// Largest difference per state over the grid.
-fn max_diff<'a>(xs: impl Iterator<Item = &'a State>, r: &[[f64; 7]]) -> [f64; 7] {
+fn max_diff<'a>(xs: impl Iterator<Item = &'a State>, r: &[[f64; N_STATES]]) -> [f64; N_STATES] {
     let mut worst = [0.0f64; 7];
     for (x, yr) in xs.zip(r) {
         for i in 0..7 {

@@ -215,7 +215,7 @@ fn model_exchange_jacobian_both_ways_equals_finite_differences() {
     let c = me_at(
         &host,
         &[(md::VR_av, 2e-6), (md::VR_Pt, 1e5)],
-        Some([95e5, 93e5, 92e5, 1.2e-3, 0.02, 1.5e-4, -3e-3]),
+        Some([95e5, 93e5, 92e5, 1.2e-3, 0.02, 1.5e-4, -3e-3, 0.5e-7]),
         false,
     );
     check(c, &unknowns(), &me_knowns(c), true, 1e-5);

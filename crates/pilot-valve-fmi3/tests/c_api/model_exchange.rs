@@ -46,7 +46,7 @@ fn the_importers_calling_sequence() {
             (api.fmi3GetNominalsOfContinuousStates)(c, nom.as_mut_ptr(), NX),
             OK
         );
-        assert_eq!(nom, [1e7, 1e7, 1e7, 1e-4, 1e-2, 1e-4, 1e-2]);
+        assert_eq!(nom, [1e7, 1e7, 1e7, 1e-4, 1e-2, 1e-4, 1e-2, 1e-7]);
         let mut dx = [f64::NAN; NX];
         assert_eq!(
             (api.fmi3GetContinuousStateDerivatives)(c, dx.as_mut_ptr(), NX),

@@ -13,7 +13,7 @@ use crate::model::{pidx, PumpInputs};
 use crate::params::PumpParams;
 use crate::sim::PumpSim;
 use rodas::solver::SolverError;
-use valve::model::{self, idx, Inputs, Params};
+use valve::model::{self, idx, Inputs, Params, N_STATES};
 use valve::simulator::ValveSim;
 
 /// Run C1 as a Jacobi co-simulation with communication step `h` (`mode`: whether the
@@ -89,14 +89,14 @@ pub fn jacobi_circuit(
 fn sample(vs: &ValveSim, ps: &PumpSim, valve: &Params) -> CircuitSample {
     let (xv, xp) = (vs.state(), ps.state());
     let y = CircuitState::from_fn(|i, _| match i {
-        0..=6 => xv[i],
+        i if i < N_STATES => xv[i],
         I_PH => xp[pidx::PH],
         _ => xp[pidx::Q],
     });
     let fv = vs.derivatives();
     let po = ps.outputs();
     let fp = ps.derivatives();
-    let dy = CircuitState::from_fn(|i, _| if i < 7 { fv[i] } else { fp[i - 7] });
+    let dy = CircuitState::from_fn(|i, _| if i < N_STATES { fv[i] } else { fp[i - N_STATES] });
     let o = model::outputs(valve, xv, &vs.inputs());
     CircuitSample {
         t: vs.t(),

@@ -1,5 +1,5 @@
-//! The monolithic reference: the valve (7 states) and the pump +
-//! hose (2 states) in ONE [`OdeSystem<9>`] integrated by `Rodas4<9>`, with the
+//! The monolithic reference: the valve ([`N_STATES`] states) and the pump +
+//! hose (2 states) in ONE [`OdeSystem<N>`] integrated by `Rodas4<N>`, with the
 //! coupling `Qp = Q` (hose flow into the valve) and `P` (valve inlet pressure at
 //! the hose end) exact at every stage. docs/PUMP.md section 4.
 #![allow(non_snake_case)]
@@ -9,22 +9,30 @@ use crate::model::{pump_jacobian, pump_outputs, PumpInputs, PumpState};
 use crate::params::PumpParams;
 use nalgebra::{SMatrix, SVector};
 use rodas::solver::{OdeSystem, Rodas4, SolverError, SolverOptions, Stats};
-use valve::model::{self, idx, Inputs, Params, State};
+use valve::model::{self, idx, Inputs, Params, State, N_STATES};
 use valve::simulator::NOMINAL;
 
-/// Number of states of the coupled system.
-pub const N: usize = 9;
+/// Number of states of the coupled system: the valve's, then `Ph` and `Q`.
+pub const N: usize = N_STATES + 2;
 /// Index of the pump-end pressure `Ph` in the coupled state.
-pub const I_PH: usize = 7;
+pub const I_PH: usize = N_STATES;
 /// Index of the hose flow `Q` in the coupled state.
-pub const I_Q: usize = 8;
-/// Coupled state `[P, P1, P2, x, vx, y, vy, Ph, Q]`.
+pub const I_Q: usize = N_STATES + 1;
+/// Coupled state `[P, P1, P2, x, vx, y, vy, z, Ph, Q]`.
 pub type CircuitState = SVector<f64, N>;
 /// Nominal magnitudes (absolute tolerance = rtol * nominal): the valve's, then
 /// 1e5 Pa for `Ph` and 1e-4 m3/s for `Q`.
-pub const CIRCUIT_NOMINAL: [f64; N] = [
-    NOMINAL[0], NOMINAL[1], NOMINAL[2], NOMINAL[3], NOMINAL[4], NOMINAL[5], NOMINAL[6], 1e5, 1e-4,
-];
+pub const CIRCUIT_NOMINAL: [f64; N] = {
+    let mut a = [0.0; N];
+    let mut i = 0;
+    while i < N_STATES {
+        a[i] = NOMINAL[i];
+        i += 1;
+    }
+    a[I_PH] = 1e5;
+    a[I_Q] = 1e-4;
+    a
+};
 
 /// The DCV opening over one communication step: `av(t) = av0 + dav (t - t0)`,
 /// clamped at 0; the motor speed `n` and tank pressure `Pt` are held.
@@ -70,7 +78,7 @@ impl OdeSystem<N> for CircuitOde<'_> {
         let (xv, uv, _, xp, up) = self.split(t, y);
         let fv = model::derivatives(self.valve, &xv, &uv);
         let fp = crate::model::pump_derivatives(self.pump, t, &xp, &up);
-        CircuitState::from_fn(|i, _| if i < 7 { fv[i] } else { fp[i - 7] })
+        CircuitState::from_fn(|i, _| if i < N_STATES { fv[i] } else { fp[i - N_STATES] })
     }
 
     fn jacobian(&self, t: f64, y: &CircuitState) -> (SMatrix<f64, N, N>, CircuitState) {
@@ -78,16 +86,16 @@ impl OdeSystem<N> for CircuitOde<'_> {
         let jv = model::jacobian(self.valve, &xv, &uv);
         let jp = pump_jacobian(self.pump, t, &xp, &up);
         let mut j = SMatrix::<f64, N, N>::zeros();
-        j.fixed_view_mut::<7, 7>(0, 0).copy_from(&jv.dfdx);
+        j.fixed_view_mut::<N_STATES, N_STATES>(0, 0).copy_from(&jv.dfdx);
         // valve: d f_v / d Q through its input Qp (column 1 of dfdu)
-        j.fixed_view_mut::<7, 1>(0, I_Q)
+        j.fixed_view_mut::<N_STATES, 1>(0, I_Q)
             .copy_from(&jv.dfdu.column(1));
         j.fixed_view_mut::<2, 2>(I_PH, I_PH).copy_from(&jp.dfdx);
         // pump: d f_p / d P through its input P (column 1 of dfdu)
         j.fixed_view_mut::<2, 1>(I_PH, idx::P)
             .copy_from(&jp.dfdu.column(1));
         let ftv = jv.dfdu.column(0) * dav;
-        let ft = CircuitState::from_fn(|i, _| if i < 7 { ftv[i] } else { jp.dfdt[i - 7] });
+        let ft = CircuitState::from_fn(|i, _| if i < N_STATES { ftv[i] } else { jp.dfdt[i - N_STATES] });
         (j, ft)
     }
 }
@@ -122,7 +130,7 @@ impl Default for CircuitSpec {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CircuitSample {
     pub t: f64,
-    /// `[P, P1, P2, x, vx, y, vy, Ph, Q]`.
+    /// `[P, P1, P2, x, vx, y, vy, z, Ph, Q]`.
     pub y: CircuitState,
     /// `dy/dt` at the sample (inputs at t, the step's ramp).
     pub dy: CircuitState,

@@ -4,7 +4,8 @@
 
 use nalgebra::SMatrix;
 use pump::circuit::cosim::jacobi_circuit;
-use pump::circuit::monolithic::{simulate_circuit, CircuitOde, CircuitSpec, StepInputs, I_PH, I_Q};
+use pump::circuit::monolithic::{simulate_circuit, CircuitOde, CircuitSpec, StepInputs, I_PH, I_Q, N};
+use valve::model::N_STATES;
 use pump::circuit::scenario::{circuit_figures, CircuitSchedule, InputMode, T_END};
 use pump::model::{pump_derivatives, pump_jacobian, PumpInputs, PumpState};
 use pump::{PumpParams, N_1500_RPM};
@@ -132,8 +133,8 @@ fn circuit_jacobian_matches_finite_differences() {
     };
     let (j, _) = ode.jacobian(0.5, &s.y);
     let nominal = pump::circuit::monolithic::CIRCUIT_NOMINAL;
-    let mut fd = SMatrix::<f64, 9, 9>::zeros();
-    for k in 0..9 {
+    let mut fd = SMatrix::<f64, N, N>::zeros();
+    for k in 0..N {
         let d = 1e-6 * nominal[k];
         let (mut yp, mut ym) = (s.y, s.y);
         yp[k] += d;
@@ -141,7 +142,7 @@ fn circuit_jacobian_matches_finite_differences() {
         fd.set_column(k, &((ode.rhs(0.5, &yp) - ode.rhs(0.5, &ym)) / (2.0 * d)));
     }
     // the coupling columns are exact copies of the subsystems' input derivatives
-    for i in 0..9 {
+    for i in 0..N {
         for k in [idx::P, I_PH, I_Q] {
             let (a, b) = (j[(i, k)], fd[(i, k)]);
             assert!(
@@ -310,7 +311,7 @@ fn coupled_modes_are_resolved_by_the_communication_step() {
         let (j, _) = ode.jacobian(t, &s.y);
         let ev = j.complex_eigenvalues();
         let mut alone: Vec<_> = j
-            .fixed_view::<7, 7>(0, 0)
+            .fixed_view::<N_STATES, N_STATES>(0, 0)
             .into_owned()
             .complex_eigenvalues()
             .iter()

@@ -36,7 +36,8 @@ pub fn Fx<S: Scalar>(p: &Params, vx: S) -> S {
 /// presliding displacement `z` [m]. `z` tends to `delta sign(vx)` while the piston
 /// slides and stays where it is while it rests. At exactly `vx = 0` the derivative
 /// of `|vx|` is taken as 0: the linearisation of a held piston (`dz/dt = vx`), the
-/// one a steady state's damping ratio needs.
+/// one a steady state's damping ratio needs. `z / delta` is a division, so that
+/// `z = ±delta` gives exactly 1 and the bounds are exact fixed points.
 #[inline(always)]
 #[must_use]
 pub fn dz<S: Scalar>(p: &Params, vx: S, z: S) -> S {
@@ -48,7 +49,7 @@ pub fn dz<S: Scalar>(p: &Params, vx: S, z: S) -> S {
     } else {
         S::cst(0.0)
     };
-    vx - abs_vx * z * p.d.inv_delta
+    vx - abs_vx * (z / p.delta)
 }
 
 /// (14) Coulomb friction `Fc = Fpr + fc max(P1, 0)` against the motion, by the
@@ -59,7 +60,7 @@ pub fn dz<S: Scalar>(p: &Params, vx: S, z: S) -> S {
 #[inline(always)]
 #[must_use]
 pub fn Ff<S: Scalar>(p: &Params, P1: S, z: S, dz: S) -> S {
-    (P1.max0() * p.fc + p.Fpr) * z * p.d.inv_delta + dz * p.s1
+    (P1.max0() * p.fc + p.Fpr) * (z / p.delta) + dz * p.s1
 }
 
 /// Main stage jet reaction, closing, the form of (21) [choice]:

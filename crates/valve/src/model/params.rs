@@ -109,8 +109,6 @@ pub(crate) struct Derived {
     /// Stop damping `cx = 2 zc sqrt(kc ms)`, `cyc = 2 zc sqrt(kc my)` [N.s/m].
     pub cx: f64,
     pub cyc: f64,
-    /// `1/delta` [1/m], of the presliding friction (14).
-    pub inv_delta: f64,
     /// `1/ms`, `1/my` [1/kg].
     pub inv_ms: f64,
     pub inv_my: f64,
@@ -175,7 +173,6 @@ impl Derived {
             cjy: 2.0 * p.Cdp * p.Cdp * cb / p.Cc2,
             cx: 2.0 * p.zc * (p.kc * p.ms).sqrt(),
             cyc: 2.0 * p.zc * (p.kc * p.my).sqrt(),
-            inv_delta: 1.0 / p.delta,
             inv_ms: 1.0 / p.ms,
             inv_my: 1.0 / p.my,
             kv: p.Cdv * sqrt2rho,

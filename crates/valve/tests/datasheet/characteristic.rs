@@ -158,19 +158,14 @@ fn static_steady_state_equals_the_end_of_a_long_simulation() {
     }
 }
 
-/// A slow rising flow ramp drives the piston open at a speed far above the
-/// friction's regularisation velocity (`vs` lowered to 1e-7 m/s, which no
-/// steady state depends on): the friction is then fully engaged against the
-/// opening, and P along the ramp is the rising branch.
+/// A slow rising flow ramp drives the piston open, sliding: the presliding
+/// friction is then fully engaged against the opening (`z = +delta`), and P
+/// along the ramp is the rising branch.
 #[test]
 fn rising_branch_and_override_match_a_slow_ramp() {
     for setting in [100.0 * BAR, 315.0 * BAR] {
         let c = sheet().at_setting(setting).expect("setting");
-        let v = ParamValues {
-            vs: 1e-7,
-            ..with_yo(c.yo)
-        };
-        let p = Params::new(v).expect("valid");
+        let p = Params::new(with_yo(c.yo)).expect("valid");
         // 1 L/min per 0.1 s: the piston opens at ~40 um/s, where its viscous
         // damping (8)-(9) is worth ~1e-3 bar and the friction is saturated.
         let (dt, n) = (0.1, 119);

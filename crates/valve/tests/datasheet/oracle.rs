@@ -6,10 +6,10 @@
 #![allow(non_snake_case, dead_code)]
 
 use differential_equations::prelude::*;
-use valve::model::{self, idx, Inputs, Params, State};
+use valve::model::{self, idx, Inputs, Params, State, N_STATES};
 
 /// One point of the reference: time [s], state.
-pub type Point = (f64, [f64; 7]);
+pub type Point = (f64, [f64; N_STATES]);
 
 struct Ode {
     params: Params,
@@ -25,16 +25,16 @@ impl Ode {
     }
 }
 
-impl ODE<f64, [f64; 7]> for Ode {
-    fn diff(&self, t: f64, y: &[f64; 7], dydt: &mut [f64; 7]) {
+impl ODE<f64, [f64; N_STATES]> for Ode {
+    fn diff(&self, t: f64, y: &[f64; N_STATES], dydt: &mut [f64; N_STATES]) {
         let f = model::derivatives(&self.params, &State::from(*y), &self.u(t));
         dydt.copy_from_slice(f.as_slice());
     }
 
-    fn jacobian(&self, t: f64, y: &[f64; 7], j: &mut Matrix<f64>) {
+    fn jacobian(&self, t: f64, y: &[f64; N_STATES], j: &mut Matrix<f64>) {
         let jac = model::jacobian(&self.params, &State::from(*y), &self.u(t));
-        for r in 0..7 {
-            for c in 0..7 {
+        for r in 0..N_STATES {
+            for c in 0..N_STATES {
                 j[(r, c)] = jac.dfdx[(r, c)];
             }
         }
@@ -51,8 +51,8 @@ fn grid(a: f64, b: f64, dt: f64) -> Vec<f64> {
 /// `corners` (where the inputs have a kink or a jump), sampled every 1 ms, and
 /// every 1 us between 0.1 and 0.15 s.
 pub fn radau(params: Params, inputs: fn(f64) -> Inputs, corners: &[f64]) -> Vec<Point> {
-    let atol = [1e-4, 1e-4, 1e-4, 1e-13, 1e-11, 1e-13, 1e-11];
-    let mut y0: [f64; 7] = model::rest_state(&inputs(0.0)).into();
+    let atol = [1e-4, 1e-4, 1e-4, 1e-13, 1e-11, 1e-13, 1e-11, 1e-15];
+    let mut y0: [f64; N_STATES] = model::rest_state(&inputs(0.0)).into();
     let mut out = vec![(0.0, y0)];
     for w in corners.windows(2) {
         let (a, b) = (w[0], w[1]);

@@ -7,11 +7,11 @@
 #![allow(non_snake_case, dead_code)]
 
 use nalgebra::{Complex, SMatrix, SVector};
-use valve::model::{Inputs, Params, State};
+use valve::model::{Inputs, Params, State, N_STATES};
 use valve::simulator::ValveSim;
 
-type CMat = SMatrix<Complex<f64>, 7, 7>;
-type CVec = SVector<Complex<f64>, 7>;
+type CMat = SMatrix<Complex<f64>, N_STATES, N_STATES>;
+type CVec = SVector<Complex<f64>, N_STATES>;
 
 /// What the simulation shows.
 #[derive(Clone, Copy, Debug)]
@@ -36,7 +36,11 @@ impl Ringing {
 
 /// The eigenvector of `a` for the eigenvalue near `lambda`, by inverse iteration
 /// in the scaled coordinates `x / scale` (the Jacobian's entries span 20 orders).
-pub fn eigenvector(a: &SMatrix<f64, 7, 7>, lambda: Complex<f64>, scale: &[f64; 7]) -> CVec {
+pub fn eigenvector(
+    a: &SMatrix<f64, N_STATES, N_STATES>,
+    lambda: Complex<f64>,
+    scale: &[f64; N_STATES],
+) -> CVec {
     let shift = lambda * (1.0 + 1e-9);
     let m = CMat::from_fn(|i, j| {
         let v = Complex::new(a[(i, j)] * scale[j] / scale[i], 0.0);

@@ -10,13 +10,13 @@ use nalgebra::Complex;
 use valve::datasheet::equilibrium::{self, yo_for_setting};
 use valve::datasheet::stability::{self, Mode};
 use valve::datasheet::{nonlinear, StabilityPoint};
-use valve::model::{self, idx, ParamValues, Params, State};
+use valve::model::{self, idx, ParamValues, Params, State, N_STATES};
 use valve::simulator::ValveSim;
 
-/// The steady state (no friction) of `v` at `q` from the independent solver.
+/// The steady state (no friction force: `z = 0`) of `v` at `q` from the independent solver.
 fn steady(v: &ParamValues, q: f64) -> State {
     let s = statics::solve(v, q, 0.0);
-    State::from([s.P, s.P1, s.P2, s.x, 0.0, s.y, 0.0])
+    State::from([s.P, s.P1, s.P2, s.x, 0.0, s.y, 0.0, 0.0])
 }
 
 fn grid_point(pts: &[StabilityPoint], setting: f64, q: f64) -> &StabilityPoint {
@@ -64,9 +64,10 @@ fn check_ringing(v0: &ParamValues, setting: f64, q: f64, rel: f64) -> Option<Mod
         1e-4 * w,
         1e-4,
         1e-4 * w,
+        1e-4,
     ];
     let e = ringing::eigenvector(&model::jacobian(&p, &x, &u).dfdx, l, &scale);
-    let k = (0..7)
+    let k = (0..N_STATES)
         .max_by(|&a, &b| (e[a].norm() / scale[a]).total_cmp(&(e[b].norm() / scale[b])))
         .expect("component");
     let dx = State::from_fn(|i, _| rel * e[i].re / (e[k].norm() / scale[k]));

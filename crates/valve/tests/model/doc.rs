@@ -4,7 +4,7 @@
 #![allow(non_snake_case, clippy::many_single_char_names)]
 
 use std::f64::consts::PI;
-use valve::model::{ParamValues, Params};
+use valve::model::{ParamValues, Params, N_STATES};
 
 /// A parameter set in which no two coefficients, angles, masses or diameters coincide
 /// (the defaults share `Cds = Cdp = Cdv` and `Cc1 = Cc2`, which would hide a swap), with
@@ -20,7 +20,8 @@ pub fn distinct() -> Params {
         ("beta", 0.45),
         ("Fpr", 3.5),
         ("fc", 2.2e-6),
-        ("vs", 3e-4),
+        ("delta", 2.7e-7),
+        ("s1", 1300.0),
         ("a1", 2.1e-6),
         ("a2", 3.3e-7),
         ("cy", 13.0),
@@ -87,8 +88,8 @@ pub fn aP(v: &ParamValues, y: f64) -> f64 {
 
 /// The six flows of section 3 at the state `s = [P, P1, P2, x, vx, y, vy]` and the
 /// inputs `u = [av, Qp, Pt]`: `[Q1, Q2, Qv, Qts, Qtp, Ql]`.
-pub fn flows(v: &ParamValues, s: &[f64; 7], u: &[f64; 3]) -> [f64; 6] {
-    let [P, P1, P2, x, _, y, _] = *s;
+pub fn flows(v: &ParamValues, s: &[f64; N_STATES], u: &[f64; 3]) -> [f64; 6] {
+    let [P, P1, P2, x, _, y, _, _] = *s;
     let [av, _, Pt] = *u;
     [
         tube(v, v.d1, v.L1, P - P1),
@@ -109,9 +110,19 @@ pub fn Fx(v: &ParamValues, vx: f64) -> f64 {
         * (2.28 * vx * vx.abs() + 64.0 * v.Ls * v.nu * v.a1 * vx / (As * deq2))
 }
 
-/// (14): `Ff = (Fpr + fc max(P1, 0)) tanh(vx / vs)`.
-pub fn Ff(v: &ParamValues, vx: f64, P1: f64) -> f64 {
-    (v.Fpr + v.fc * P1.max(0.0)) * (vx / v.vs).tanh()
+/// (14): `Fc = Fpr + fc max(P1, 0)`.
+pub fn Fc(v: &ParamValues, P1: f64) -> f64 {
+    v.Fpr + v.fc * P1.max(0.0)
+}
+
+/// (14): `dz/dt = vx - |vx| z / delta`.
+pub fn dz(v: &ParamValues, vx: f64, z: f64) -> f64 {
+    vx - vx.abs() * z / v.delta
+}
+
+/// (14): `Ff = Fc z / delta + s1 dz/dt`.
+pub fn Ff(v: &ParamValues, vx: f64, P1: f64, z: f64) -> f64 {
+    Fc(v, P1) * z / v.delta + v.s1 * dz(v, vx, z)
 }
 
 /// Section 6: `Fjx = 2 (Cds^2 / Cc1) cos(alpha) as(x) dp^2 / sqrt(dp^2 + dptr^2)`.
@@ -167,10 +178,10 @@ fn sum(terms: &[f64], factor: f64) -> Term {
     }
 }
 
-/// The seven derivatives of sections 5-7: (1), (15), (17), `dx/dt = vx`, (7),
-/// `dy/dt = vy`, (19).
-pub fn rhs(v: &ParamValues, s: &[f64; 7], u: &[f64; 3]) -> [Term; 7] {
-    let [P, P1, P2, x, vx, y, vy] = *s;
+/// The eight derivatives of sections 5-7: (1), (15), (17), `dx/dt = vx`, (7),
+/// `dy/dt = vy`, (19), `dz/dt` of (14).
+pub fn rhs(v: &ParamValues, s: &[f64; N_STATES], u: &[f64; 3]) -> [Term; N_STATES] {
+    let [P, P1, P2, x, vx, y, vy, z] = *s;
     let [_, Qp, Pt] = *u;
     let [Q1, Q2, Qv, Qts, Qtp, Ql] = flows(v, s, u);
     let (As, aP0) = (As(v), aP0(v));
@@ -184,7 +195,7 @@ pub fn rhs(v: &ParamValues, s: &[f64; 7], u: &[f64; 3]) -> [Term; 7] {
                 As * (P - P1),
                 -v.kx * (x + v.xoo),
                 -Fx(v, vx),
-                -Ff(v, vx, P1),
+                -Ff(v, vx, P1, z),
                 -Fjx(v, x, P - Pt),
                 Frx(v, x, vx),
             ],
@@ -201,56 +212,58 @@ pub fn rhs(v: &ParamValues, s: &[f64; 7], u: &[f64; 3]) -> [Term; 7] {
             ],
             1.0 / v.my,
         ),
+        sum(&[vx, -vx.abs() * z / v.delta], 1.0),
     ]
 }
 
-/// Hand-picked states `[P, P1, P2, x, vx, y, vy]` and inputs `[av, Qp, Pt]` for the
+/// Hand-picked states `[P, P1, P2, x, vx, y, vy, z]` and inputs `[av, Qp, Pt]` for the
 /// parameters `p`: every regime of every term (seated, mid-stroke, beyond the strokes,
-/// both signs of each velocity and pressure drop, `P1 < 0`, `P < Pt`, `Pt != 0`).
-pub fn points(p: &Params) -> Vec<(&'static str, [f64; 7], [f64; 3])> {
-    let (xm, ym) = (p.xmax, p.ymax);
+/// both signs of each velocity and pressure drop, `P1 < 0`, `P < Pt`, `Pt != 0`, the
+/// presliding displacement at rest, inside the band and at both of its bounds).
+pub fn points(p: &Params) -> Vec<(&'static str, [f64; N_STATES], [f64; 3])> {
+    let (xm, ym, zd) = (p.xmax, p.ymax, p.delta);
     let u = [1.3e-5, 4.1e-4, 2.3e5];
     let u0 = [0.0, 5e-4, 0.0];
     vec![
-        ("seated", [7.1e5, 6.9e5, 6.7e5, -4e-7, 0.0, -6e-7, 0.0], u),
+        ("seated", [7.1e5, 6.9e5, 6.7e5, -4e-7, 0.0, -6e-7, 0.0, 0.0], u),
         (
             "seated, moving in",
-            [9e5, 8.2e5, 7.1e5, -3e-7, -2e-4, -5e-7, -1.5e-4],
+            [9e5, 8.2e5, 7.1e5, -3e-7, -2e-4, -5e-7, -1.5e-4, -0.3 * zd],
             u,
         ),
         (
             "seated, moving out",
-            [9e5, 8.2e5, 7.1e5, -3e-7, 2e-3, -5e-7, 3e-3],
+            [9e5, 8.2e5, 7.1e5, -3e-7, 2e-3, -5e-7, 3e-3, 0.6 * zd],
             u,
         ),
         (
             "seated, leaving fast",
-            [9e5, 8.2e5, 7.1e5, -3e-7, 0.05, -5e-7, 0.08],
+            [9e5, 8.2e5, 7.1e5, -3e-7, 0.05, -5e-7, 0.08, zd],
             u,
         ),
         (
             "relieving",
-            [1.0926e7, 1.0366e7, 1.0342e7, 1.235e-4, 0.0, 2.53e-5, 0.0],
+            [1.0926e7, 1.0366e7, 1.0342e7, 1.235e-4, 0.0, 2.53e-5, 0.0, zd],
             u0,
         ),
         (
             "mid-stroke, opening",
-            [1.2e7, 1.13e7, 1.02e7, 0.4 * xm, 0.031, 0.6 * ym, 0.047],
+            [1.2e7, 1.13e7, 1.02e7, 0.4 * xm, 0.031, 0.6 * ym, 0.047, 0.9 * zd],
             u,
         ),
         (
             "mid-stroke, closing",
-            [1.4e7, 1.21e7, 1.18e7, 0.7 * xm, -0.052, 0.3 * ym, -0.083],
+            [1.4e7, 1.21e7, 1.18e7, 0.7 * xm, -0.052, 0.3 * ym, -0.083, -zd],
             u,
         ),
         (
             "reverse drops",
-            [1.5e5, 3.1e5, 4.4e5, 0.2 * xm, -0.004, 0.5 * ym, 0.006],
+            [1.5e5, 3.1e5, 4.4e5, 0.2 * xm, -0.004, 0.5 * ym, 0.006, -0.4 * zd],
             u,
         ),
         (
             "P1 below zero",
-            [2.1e5, -4e4, -7e4, 0.1 * xm, 0.0007, 0.2 * ym, -0.0009],
+            [2.1e5, -4e4, -7e4, 0.1 * xm, 0.0007, 0.2 * ym, -0.0009, 0.2 * zd],
             u,
         ),
         (
@@ -263,17 +276,18 @@ pub fn points(p: &Params) -> Vec<(&'static str, [f64; 7], [f64; 3])> {
                 1e-5,
                 0.05 * ym,
                 -2e-5,
+                0.05 * zd,
             ],
             u,
         ),
         (
             "beyond the strokes",
-            [1.6e7, 1.4e7, 1.3e7, xm + 3e-7, 0.02, ym + 4e-7, 0.03],
+            [1.6e7, 1.4e7, 1.3e7, xm + 3e-7, 0.02, ym + 4e-7, 0.03, zd],
             u,
         ),
         (
             "beyond the strokes, moving back",
-            [1.6e7, 1.4e7, 1.3e7, xm + 2e-7, -0.5, ym + 3e-7, -0.7],
+            [1.6e7, 1.4e7, 1.3e7, xm + 2e-7, -0.5, ym + 3e-7, -0.7, -0.7 * zd],
             u,
         ),
     ]

@@ -2,11 +2,11 @@
 use nalgebra::{SMatrix, SVector};
 use valve::model::{
     derivatives, idx, jacobian, jacobian_along, output_jacobian, outputs, Inputs, Params, State,
-    FIRST_SET,
+    FIRST_SET, N_STATES,
 };
 
 /// Typical magnitudes for the FD steps and the error scale.
-const XS: [f64; 7] = [1e7, 1e7, 1e7, 1e-4, 1e-2, 1e-4, 1e-2];
+const XS: [f64; 8] = [1e7, 1e7, 1e7, 1e-4, 1e-2, 1e-4, 1e-2, 1e-7];
 const US: [f64; 3] = [1e-5, 1e-4, 1e6];
 
 /// Sample states in every regime for the parameters `p` (the lifts of "mid-stroke"
@@ -40,22 +40,22 @@ fn states_of(p: &Params) -> Vec<(&'static str, State, Inputs)> {
         // central difference of step h has a first-order bias)
         (
             "seated",
-            State::from([7.07e5, 7.0e5, 6.9e5, -5e-7, 0.0, -6.5e-7, 0.0]),
+            State::from([7.07e5, 7.0e5, 6.9e5, -5e-7, 0.0, -6.5e-7, 0.0, 0.0]),
             Inputs { av: 2e-5, ..u0 },
         ),
         (
             "seated moving",
-            State::from([9e5, 8e5, 7e5, -3e-7, -2e-4, -4e-7, -1e-4]),
+            State::from([9e5, 8e5, 7e5, -3e-7, -2e-4, -4e-7, -1e-4, -0.4 * p.delta]),
             u,
         ),
         (
             "open",
-            State::from([1.1457e7, 1.1146e7, 1.0422e7, 1.365e-4, 0.0, 2.86e-5, 0.0]),
+            State::from([1.1457e7, 1.1146e7, 1.0422e7, 1.365e-4, 0.0, 2.86e-5, 0.0, p.delta]),
             u0,
         ),
         (
             "mid-stroke",
-            State::from([1.2e7, 1.1e7, 1.0e7, 0.5 * p.xmax, 0.01, 0.5 * p.ymax, -0.02]),
+            State::from([1.2e7, 1.1e7, 1.0e7, 0.5 * p.xmax, 0.01, 0.5 * p.ymax, -0.02, 0.7 * p.delta]),
             u,
         ),
         (
@@ -68,32 +68,33 @@ fn states_of(p: &Params) -> Vec<(&'static str, State, Inputs)> {
                 0.05,
                 p.ymax + 2e-7,
                 1e-3,
+                p.delta,
             ]),
             u,
         ),
         (
             "reverse",
-            State::from([1e5, 3e5, -1e5, 1e-4, -0.03, 2e-4, 0.05]),
+            State::from([1e5, 3e5, -1e5, 1e-4, -0.03, 2e-4, 0.05, -p.delta]),
             u,
         ),
     ]
 }
 
-/// Central differences of `g` (7 rows) w.r.t. states and inputs.
-fn fd(
-    g: impl Fn(&State, &Inputs) -> SVector<f64, 7>,
+/// Central differences of `g` (`R` rows) w.r.t. states and inputs.
+fn fd<const R: usize>(
+    g: impl Fn(&State, &Inputs) -> SVector<f64, R>,
     x: &State,
     u: &Inputs,
-) -> (SMatrix<f64, 7, 7>, SMatrix<f64, 7, 3>) {
-    let mut dx = SMatrix::<f64, 7, 7>::zeros();
-    for j in 0..7 {
+) -> (SMatrix<f64, R, N_STATES>, SMatrix<f64, R, 3>) {
+    let mut dx = SMatrix::<f64, R, N_STATES>::zeros();
+    for j in 0..N_STATES {
         let h = 1e-7 * (x[j].abs() + XS[j]);
         let (mut a, mut b) = (*x, *x);
         a[j] += h;
         b[j] -= h;
         dx.set_column(j, &((g(&a, u) - g(&b, u)) / (2.0 * h)));
     }
-    let mut du = SMatrix::<f64, 7, 3>::zeros();
+    let mut du = SMatrix::<f64, R, 3>::zeros();
     let ua = u.to_array();
     for j in 0..3 {
         let h = 1e-7 * (ua[j].abs() + US[j]);
@@ -108,13 +109,13 @@ fn fd(
 
 /// Compares exact and FD entries scaled by the variable magnitude (`J_ij s_j`),
 /// relative to the largest scaled entry of the row.
-fn compare<const C: usize>(
+fn compare<const R: usize, const C: usize>(
     what: &str,
-    exact: &SMatrix<f64, 7, C>,
-    fd: &SMatrix<f64, 7, C>,
+    exact: &SMatrix<f64, R, C>,
+    fd: &SMatrix<f64, R, C>,
     s: &[f64],
 ) {
-    for i in 0..7 {
+    for i in 0..R {
         let row = (0..C)
             .map(|j| (exact[(i, j)] * s[j]).abs())
             .fold(0.0, f64::max);
@@ -172,7 +173,7 @@ fn jacobian_along_an_input_direction_is_the_full_jacobian_times_it() {
         assert_eq!(along.f, full.f, "{name}: f bit for bit");
         assert_eq!(along.dfdx, full.dfdx, "{name}: df/dx bit for bit");
         let expected = full.dfdu * SVector::<f64, 3>::from(du.to_array());
-        for i in 0..7 {
+        for i in 0..N_STATES {
             let scale = expected.abs().max().max(1e-300);
             assert!(
                 (along.dfdu_du[i] - expected[i]).abs() <= 1e-14 * scale,
@@ -191,7 +192,7 @@ fn kinematic_rows_are_exact_unit_vectors() {
     for (name, p, x, u) in states() {
         let j = jacobian(&p, &x, &u);
         for (row, vel) in [(idx::X, idx::VX), (idx::Y, idx::VY)] {
-            for c in 0..7 {
+            for c in 0..N_STATES {
                 let want = if c == vel { 1.0 } else { 0.0 };
                 assert_eq!(j.dfdx[(row, c)], want, "{name}: J[{row}][{c}]");
             }

@@ -35,7 +35,7 @@ fn defaults_are_valid_and_are_the_documented_values() {
         ("Ls", 15e-3),
         ("fc", 1e-6),
         ("Fpr", 0.0),
-        ("vs", 1e-4),
+        ("delta", 1e-7),
         ("d1", 0.95e-3),
         ("L1", 5e-3),
         ("d2", 2e-3),
@@ -64,6 +64,8 @@ fn defaults_are_valid_and_are_the_documented_values() {
         assert_eq!(PARAM_SPECS[i].name, *name, "table order");
         assert_eq!(v.get(name), Some(*value), "{name}");
     }
+    // appended after the table of docs/model.md section 8: the presliding damping of (14)
+    assert_eq!(v.get("s1"), Some(2000.0));
     assert_eq!(v.alpha, std::f64::consts::FRAC_PI_4);
     // The table's 0.5235987755982988 is 1 ulp below FRAC_PI_6; the documented value stands.
     assert!((v.beta - std::f64::consts::FRAC_PI_6).abs() < 1e-15);
@@ -146,7 +148,7 @@ fn each_rule_names_the_right_parameter() {
         ("Ls", 0.0, "Ls"),
         ("fc", -1e-7, "fc"),
         ("Fpr", -1.0, "Fpr"),
-        ("vs", 0.0, "vs"),
+        ("delta", 0.0, "delta"),
         ("d1", 0.0, "d1"),
         ("L1", -1.0, "L1"),
         ("d2", 0.0, "d2"),

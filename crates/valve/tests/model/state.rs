@@ -4,7 +4,7 @@ use valve::model::{rest_state, Inputs, Outputs, State, FLOW_NAMES};
 
 #[test]
 fn rest_state_is_at_tank_pressure_and_at_rest() {
-    // docs/model.md section 8: P = P1 = P2 = Pt, x = y = vx = vy = 0
+    // docs/model.md section 8: P = P1 = P2 = Pt, x = y = vx = vy = 0, z = 0
     let u = Inputs {
         av: 1e-5,
         Qp: 5e-4,
@@ -12,7 +12,7 @@ fn rest_state_is_at_tank_pressure_and_at_rest() {
     };
     assert_eq!(
         rest_state(&u),
-        State::from([3.2e5, 3.2e5, 3.2e5, 0.0, 0.0, 0.0, 0.0])
+        State::from([3.2e5, 3.2e5, 3.2e5, 0.0, 0.0, 0.0, 0.0, 0.0])
     );
 }
 

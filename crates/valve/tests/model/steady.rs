@@ -3,6 +3,7 @@
 use valve::model::steady::{scaled_residual, STEADY_TOL};
 use valve::model::{
     derivatives, idx, outputs, rest_state, steady_init, Inputs, Params, State, FIRST_SET,
+    N_STATES,
 };
 
 /// The steady state of the defaults at the S1 pump flow with the DCV area `av`.
@@ -56,6 +57,31 @@ fn dcv_closed_steady_state_is_an_open_equilibrium_passing_the_pump_flow() {
     assert!(f[idx::X].abs() < 1e-12 && f[idx::Y].abs() < 1e-12);
 }
 
+/// docs/model.md section 8: where the friction holds a band of equilibria,
+/// `steady_init` takes the rising branch, `z = +delta` (friction against the
+/// opening, `Ff = +Fc`), from any guess; every derivative, `dz/dt` too, is zero.
+#[test]
+fn steady_init_takes_the_rising_branch() {
+    for av in [0.0, 2e-5] {
+        let (p, u, x) = solve(av);
+        assert_eq!(x[idx::Z], p.delta, "av {av}: z on the rising branch");
+        let f = derivatives(&p, &x, &u);
+        assert_eq!(f[idx::Z], 0.0, "av {av}: dz/dt");
+        let mut g = x;
+        g[idx::Z] = -p.delta;
+        let y = steady_init(&p, &u, &g).expect("steady from the falling side");
+        assert_eq!(y[idx::Z], p.delta, "av {av}: from z = -delta");
+    }
+    // relieving: the friction against the opening adds Fc / As to P (up to the pilot's
+    // share of the balance): the rising state lies above the frictionless one
+    let (p, u, x) = solve(0.0);
+    let mut free = *p.values();
+    free.fc = 0.0;
+    let pf = Params::new(free).unwrap();
+    let xf = steady_init(&pf, &u, &x).expect("frictionless");
+    assert!(x[idx::P] > xf[idx::P], "{} vs {}", x[idx::P], xf[idx::P]);
+}
+
 #[test]
 fn dcv_open_steady_state_is_seated() {
     for p in [Params::default(), Params::new(FIRST_SET).unwrap()] {
@@ -66,8 +92,10 @@ fn dcv_open_steady_state_is_seated() {
         near(x[idx::P], p_open, 0.01, "P");
         assert_eq!(x[idx::P1], x[idx::P]);
         // seated at slight penetration: the net closing force over the stop stiffness
-        // (the main piston balanced, P2 = P pushing the poppet up on its seat area)
-        near(x[idx::X], -p.kx * p.xoo / p.kc, 0.01, "x");
+        // (the main piston balanced, the friction on the rising branch pressing it in
+        // with Fc = fc P1; P2 = P pushing the poppet up on its seat area)
+        let fc = p.Fpr + p.fc * x[idx::P1];
+        near(x[idx::X], -(p.kx * p.xoo + fc) / p.kc, 1e-3, "x");
         near(
             x[idx::Y],
             -(p.ky * p.yo - (x[idx::P2] - u.Pt) * p.aP0()) / p.kc,
@@ -84,9 +112,12 @@ fn dcv_open_steady_state_is_seated() {
 fn the_solution_is_independent_of_the_guess() {
     let (p, u, x) = solve(0.0);
     // from a guess near the closed solution, and from far above it
-    for g in [x * 1.05, State::from([2e7, 2e7, 2e7, 1e-3, 0.0, 5e-4, 0.0])] {
+    for g in [
+        x * 1.05,
+        State::from([2e7, 2e7, 2e7, 1e-3, 0.0, 5e-4, 0.0, -p.delta]),
+    ] {
         let y = steady_init(&p, &u, &g).expect("steady from guess");
-        for i in 0..7 {
+        for i in 0..N_STATES {
             assert!(
                 (y[i] - x[i]).abs() <= 1e-8 * x[i].abs() + 1e-15,
                 "{i}: {} vs {}",
@@ -149,9 +180,11 @@ fn scaled_residual_is_the_max_of_the_weighted_derivatives() {
     };
     for x in [
         rest_state(&u),
-        State::from([1.1e7, 1.05e7, 1.0e7, 1e-4, 2e-3, 2e-5, -1e-3]),
+        State::from([1.1e7, 1.05e7, 1.0e7, 1e-4, 2e-3, 2e-5, -1e-3, 0.4 * p.delta]),
     ] {
-        let f = derivatives(&p, &x, &u);
+        let mut f = derivatives(&p, &x, &u);
+        // the rising branch: the row of z is `delta - z` [m], over delta
+        f[idx::Z] = p.delta - x[idx::Z];
         let qs = u.Qp.abs() + 1e-5;
         let w = [
             p.V / p.B / qs,
@@ -161,8 +194,9 @@ fn scaled_residual_is_the_max_of_the_weighted_derivatives() {
             p.ms / (p.As() * 1e7),
             1e3,
             p.my / (p.aP0() * 1e7),
+            1.0 / p.delta,
         ];
-        let want = (0..7).map(|i| (w[i] * f[i]).abs()).fold(0.0, f64::max);
+        let want = (0..N_STATES).map(|i| (w[i] * f[i]).abs()).fold(0.0, f64::max);
         let got = scaled_residual(&p, &u, &x);
         assert!(want > 1e-3, "a state far from equilibrium: {want}");
         assert!((got / want - 1.0).abs() < 1e-12, "{got} vs {want}");

@@ -4,11 +4,11 @@
 #![allow(non_snake_case)]
 
 use crate::doc::{self, points, sets};
-use valve::model::{derivatives, idx, Inputs, Params, State};
+use valve::model::{derivatives, idx, Inputs, Params, State, N_STATES};
 
 pub const TOL: f64 = 1e-12;
 
-pub fn deriv(p: &Params, s: &[f64; 7], u: &[f64; 3]) -> State {
+pub fn deriv(p: &Params, s: &[f64; N_STATES], u: &[f64; 3]) -> State {
     let u = Inputs {
         av: u[0],
         Qp: u[1],
@@ -97,8 +97,8 @@ fn cavity_volumes_v_plus_as_x_v1_minus_as_x_v2_plus_ap0_y() {
         let u = [1e-5, 4e-4, 1e5];
         for (xa, xb) in [(-1e-3, -3e-3), (p.xmax + 1e-4, p.xmax + 6e-4)] {
             for (ya, yb) in [(-2e-4, -9e-4), (p.ymax + 1e-4, p.ymax + 5e-4)] {
-                let sa = [9e6, 8.6e6, 8.1e6, xa, 0.01, ya, -0.02];
-                let sb = [9e6, 8.6e6, 8.1e6, xb, 0.01, yb, -0.02];
+                let sa = [9e6, 8.6e6, 8.1e6, xa, 0.01, ya, -0.02, 0.0];
+                let sb = [9e6, 8.6e6, 8.1e6, xb, 0.01, yb, -0.02, 0.0];
                 let (da, db) = (deriv(&p, &sa, &u), deriv(&p, &sb, &u));
                 let pairs = [
                     ("V + As x", da[0] / db[0], (p.V + As * xb) / (p.V + As * xa)),

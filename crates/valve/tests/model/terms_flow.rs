@@ -5,7 +5,7 @@
 use crate::doc::{self, points, sets};
 use valve::model::flow::{q1, q2, ql, qtp, qts, qv, tube, turb};
 use valve::model::geometry::{area_main, area_pilot};
-use valve::model::{outputs, Inputs, Outputs, Params, State};
+use valve::model::{outputs, Inputs, Outputs, Params, State, N_STATES};
 
 const TOL: f64 = 1e-13;
 
@@ -23,7 +23,7 @@ fn check_flow(
     name: &str,
     k: usize,
     output: fn(&Outputs) -> f64,
-    direct: fn(&Params, &[f64; 7], &[f64; 3]) -> f64,
+    direct: fn(&Params, &[f64; N_STATES], &[f64; 3]) -> f64,
 ) {
     for (set, p) in sets() {
         for (at, s, u) in points(&p) {

@@ -5,7 +5,7 @@
 
 use crate::doc::{self, sets};
 use crate::terms_continuity::{check_rhs, deriv, TOL};
-use valve::model::{idx, Params};
+use valve::model::{idx, Params, N_STATES};
 
 #[test]
 fn dx_is_vx_and_dy_is_vy() {
@@ -24,9 +24,9 @@ fn dvy_pilot_poppet_balance_eq19() {
 }
 
 /// The stop force of the model: `m a` minus every other term of the balance (doc's).
-fn model_stop_force(p: &Params, s: &[f64; 7], u: &[f64; 3], main: bool) -> (f64, f64) {
+fn model_stop_force(p: &Params, s: &[f64; N_STATES], u: &[f64; 3], main: bool) -> (f64, f64) {
     let d = deriv(p, s, u);
-    let [P, P1, P2, x, vx, y, vy] = *s;
+    let [P, P1, P2, x, vx, y, vy, z] = *s;
     let Pt = u[2];
     if main {
         let As = std::f64::consts::PI * p.Ds * p.Ds / 4.0;
@@ -34,7 +34,7 @@ fn model_stop_force(p: &Params, s: &[f64; 7], u: &[f64; 3], main: bool) -> (f64,
             As * (P - P1),
             -p.kx * (x + p.xoo),
             -doc::Fx(p, vx),
-            -doc::Ff(p, vx, P1),
+            -doc::Ff(p, vx, P1, z),
             -doc::Fjx(p, x, P - Pt),
         ];
         let scale: f64 = rest.iter().map(|t| t.abs()).sum();
@@ -74,7 +74,7 @@ fn check_stops(main: bool) {
         let (mut pushed, mut released) = (0, 0);
         for (side, q0, dir) in [("seat", 0.0, -1.0), ("stroke", hi, 1.0)] {
             for (q, v) in contacts(q0, dir) {
-                let mut s = [1.2e7, 1.1e7, 1.05e7, 0.5 * p.xmax, 0.0, 0.5 * p.ymax, 0.0];
+                let mut s = [1.2e7, 1.1e7, 1.05e7, 0.5 * p.xmax, 0.0, 0.5 * p.ymax, 0.0, 0.3 * p.delta];
                 let (iq, iv) = if main { (3, 4) } else { (5, 6) };
                 s[iq] = q;
                 s[iv] = v;

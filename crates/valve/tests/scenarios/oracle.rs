@@ -4,23 +4,23 @@
 //! (bounds: max |dP|, |dP1|, |dP2| <= 0.01 bar; x and y within 0.05 um).
 
 use differential_equations::prelude::*;
-use valve::model::{self, idx, Params, State};
+use valve::model::{self, idx, Params, State, N_STATES};
 use valve::scenario::{self, InputMode, RunSpec};
 
 struct S1Ode {
     params: Params,
 }
 
-impl ODE<f64, [f64; 7]> for S1Ode {
-    fn diff(&self, t: f64, y: &[f64; 7], dydt: &mut [f64; 7]) {
+impl ODE<f64, [f64; N_STATES]> for S1Ode {
+    fn diff(&self, t: f64, y: &[f64; N_STATES], dydt: &mut [f64; N_STATES]) {
         let f = model::derivatives(&self.params, &State::from(*y), &scenario::s1_inputs(t));
         dydt.copy_from_slice(f.as_slice());
     }
 
-    fn jacobian(&self, t: f64, y: &[f64; 7], j: &mut Matrix<f64>) {
+    fn jacobian(&self, t: f64, y: &[f64; N_STATES], j: &mut Matrix<f64>) {
         let jac = model::jacobian(&self.params, &State::from(*y), &scenario::s1_inputs(t));
-        for r in 0..7 {
-            for c in 0..7 {
+        for r in 0..N_STATES {
+            for c in 0..N_STATES {
                 j[(r, c)] = jac.dfdx[(r, c)];
             }
         }
@@ -31,15 +31,15 @@ impl ODE<f64, [f64; 7]> for S1Ode {
 /// nominal magnitude, fixed here and not taken from `simulator::NOMINAL`, so that
 /// the reference stays as tight when our integrator's tolerances change (with
 /// velocity tolerances of 1e-10 x 0.9 m/s, Radau5 itself is off by 4e-3 bar in P2).
-const REFERENCE_ATOL: [f64; 7] = [1e-5, 1e-5, 1e-5, 1e-14, 1e-12, 1e-14, 1e-12];
+const REFERENCE_ATOL: [f64; N_STATES] = [1e-5, 1e-5, 1e-5, 1e-14, 1e-12, 1e-14, 1e-12, 1e-16];
 
 /// The Radau5 solution on the 1 ms grid, integrated piecewise between the ramps'
 /// corners (0.1, 0.12, 1.0, 1.02 s) so that no step straddles a kink of the input.
-fn radau_s1(params: Params, rtol: f64) -> Vec<(f64, [f64; 7])> {
+fn radau_s1(params: Params, rtol: f64) -> Vec<(f64, [f64; N_STATES])> {
     let ode = S1Ode { params };
     let corners: [f64; 6] = [0.0, 0.1, 0.12, 1.0, 1.02, 1.5];
     let atol = REFERENCE_ATOL;
-    let mut y0: [f64; 7] = model::rest_state(&scenario::s1_inputs(0.0)).into();
+    let mut y0: [f64; N_STATES] = model::rest_state(&scenario::s1_inputs(0.0)).into();
     let mut out = vec![(0.0, y0)];
     for w in corners.windows(2) {
         let (k0, k1) = ((w[0] * 1e3).round() as i64, (w[1] * 1e3).round() as i64);
