@@ -7,7 +7,9 @@
 use super::md::{self, DERIVATIVES, INITIAL_UNKNOWNS, OUTPUTS, VARIABLES};
 use super::Valve;
 use crate::datasheet::set_pressure;
-use crate::model::{self, Inputs, ParamValues, Params, State, PARAM_SPECS, STATE_NAMES};
+use crate::model::{
+    self, Inputs, ParamValues, Params, State, N_OUTPUT_STATES, N_STATES, PARAM_SPECS, STATE_NAMES,
+};
 use fmi_core::{FmiModel, Phase, Severity};
 use fmi_md::vars::{Causality, DependencyKind, Initial, Start, VarType, Variability};
 
@@ -105,7 +107,7 @@ fn inputs_default_equals_the_xml_starts() {
 #[test]
 fn states_and_flows_are_calculated_outputs_and_steady_init_is_false() {
     let flows = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"];
-    for name in STATE_NAMES.iter().chain(&flows) {
+    for name in STATE_NAMES[..N_OUTPUT_STATES].iter().chain(&flows) {
         let v = var(name);
         assert_eq!(
             (v.causality, v.variability, v.initial),
@@ -124,6 +126,17 @@ fn states_and_flows_are_calculated_outputs_and_steady_init_is_false() {
             .count(),
         14
     );
+    // The presliding displacement z: a continuous state that is a local variable.
+    let z = var("z");
+    assert_eq!(
+        (z.causality, z.variability, z.initial, z.start),
+        (
+            Causality::Local,
+            Variability::Continuous,
+            Some(Initial::Calculated),
+            Start::None
+        )
+    );
     let s = var("steady_init");
     assert_eq!(
         (s.ty, s.causality, s.variability, s.start),
@@ -134,13 +147,16 @@ fn states_and_flows_are_calculated_outputs_and_steady_init_is_false() {
             Start::Boolean(false)
         )
     );
-    // Every output, the calculated yo and every state derivative is an initial unknown.
+    // Every output, the calculated yo, every state derivative and the state that is no
+    // output (z, initial calculated) is an initial unknown (FMI 2.0 section 2.2.8).
     let iu: Vec<usize> = INITIAL_UNKNOWNS.iter().map(|u| u.var).collect();
     let mut expected: Vec<usize> = OUTPUTS.iter().map(|u| u.var).collect();
     expected.push(pos("yo"));
     expected.extend(DERIVATIVES.iter().map(|u| u.var));
+    expected.push(pos("z"));
+    expected.sort_unstable();
     assert_eq!(iu, expected);
-    // The derivatives, in state order: der(P) ... der(vy), of the states P ... vy.
+    // The derivatives, in state order: der(P) ... der(vy), der(z), of the states.
     for (k, d) in DERIVATIVES.iter().enumerate() {
         let v = &VARIABLES[d.var];
         assert_eq!(v.name, format!("der({})", STATE_NAMES[k]));
@@ -148,10 +164,11 @@ fn states_and_flows_are_calculated_outputs_and_steady_init_is_false() {
         assert_eq!(v.vr, 300 + k as u32, "the reserved layout");
         assert_eq!(v.causality, Causality::Local);
     }
-    // Nominals that suit the scale.
+    assert_eq!(DERIVATIVES.len(), N_STATES);
+    // Nominals that suit the scale (z: the size of delta).
     let nominal: Vec<Option<f64>> = STATE_NAMES.iter().map(|n| var(n).nominal).collect();
     let (pa, lift, vel) = (Some(1e7), Some(1e-4), Some(1e-2));
-    assert_eq!(nominal, [pa, pa, pa, lift, vel, lift, vel]);
+    assert_eq!(nominal, [pa, pa, pa, lift, vel, lift, vel, Some(1e-7)]);
 }
 
 #[test]
@@ -159,7 +176,8 @@ fn value_references_are_unique_and_in_their_ranges() {
     for (i, v) in VARIABLES.iter().enumerate() {
         assert_eq!(md::position(v.vr), Some(i), "{}", v.name);
     }
-    assert!(STATE_NAMES.iter().all(|n| var(n).vr < 100));
+    assert!(STATE_NAMES[..N_OUTPUT_STATES].iter().all(|n| var(n).vr < 100));
+    assert!((300..400).contains(&var("z").vr), "a Real local");
     assert_eq!(
         (
             md::VR_P,
@@ -253,7 +271,7 @@ fn sample_points() -> Vec<(State, Inputs)> {
 
 /// The row of `[d/dx | d/du]` (7 states, then av, Qp, Pt) of an unknown of
 /// ModelStructure: a state output, a flow or a state derivative.
-fn jacobian_row(name: &str, p: &Params, x: &State, u: &Inputs) -> [f64; 10] {
+fn jacobian_row(name: &str, p: &Params, x: &State, u: &Inputs) -> [f64; N_STATES + 3] {
     let flows = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"];
     let (_, hx, hu) = model::output_jacobian(p, x, u);
     let j = model::jacobian(p, x, u);
@@ -261,20 +279,20 @@ fn jacobian_row(name: &str, p: &Params, x: &State, u: &Inputs) -> [f64; 10] {
         if let Some(i) = STATE_NAMES.iter().position(|s| *s == name) {
             f64::from(u8::from(k == i))
         } else if let Some(i) = flows.iter().position(|f| *f == name) {
-            if k < 7 {
+            if k < N_STATES {
                 hx[(i, k)]
             } else {
-                hu[(i, k - 7)]
+                hu[(i, k - N_STATES)]
             }
         } else {
             let i = STATE_NAMES
                 .iter()
                 .position(|s| name == format!("der({s})"))
                 .unwrap_or_else(|| panic!("`{name}` is no unknown"));
-            if k < 7 {
+            if k < N_STATES {
                 j.dfdx[(i, k)]
             } else {
-                j.dfdu[(i, k - 7)]
+                j.dfdu[(i, k - N_STATES)]
             }
         }
     })
@@ -303,7 +321,7 @@ fn output_and_derivative_dependencies_are_the_true_ones() {
         for d in deps {
             assert!(knowns.contains(&d.var), "{name}: dependency on a non-known");
         }
-        let rows: Vec<[f64; 10]> = points
+        let rows: Vec<[f64; N_STATES + 3]> = points
             .iter()
             .map(|(x, u)| jacobian_row(name, &p, x, u))
             .collect();
@@ -330,7 +348,9 @@ fn output_and_derivative_dependencies_are_the_true_ones() {
             checked += 1;
         }
     }
-    assert_eq!(checked, 21 * 10);
+    // 14 outputs and a derivative per state, on every state and the 3 inputs
+    assert_eq!((OUTPUTS.len(), DERIVATIVES.len()), (14, N_STATES));
+    assert_eq!(checked, (14 + N_STATES) * (N_STATES + 3));
     // Ql = kl (P - Pt): the fixed factors are kl and -kl.
     let (x, u) = points[0];
     let (_, hx, hu) = model::output_jacobian(&p, &x, &u);

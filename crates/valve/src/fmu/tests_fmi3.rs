@@ -30,7 +30,7 @@ fn moving() -> Valve {
     v
 }
 
-fn me_at(x: &[f64; 7]) -> Valve {
+fn me_at(x: &[f64; model::N_STATES]) -> Valve {
     let mut v = Valve::new();
     v.enter_model_exchange().unwrap();
     v.enter_initialization().unwrap();
@@ -51,7 +51,7 @@ fn lcg(seed: &mut u64) -> f64 {
 /// of the directional derivative (to rounding), in both interfaces.
 #[test]
 fn adjoint_is_the_transpose_of_the_directional_derivative() {
-    let me = me_at(&[100e5, 95e5, 90e5, 1e-4, 0.01, 2e-5, 1e-3]);
+    let me = me_at(&[100e5, 95e5, 90e5, 1e-4, 0.01, 2e-5, 1e-3, 0.4e-7]);
     let cs = moving();
     let me_unknowns: Vec<u32> = STATE_VRS
         .iter()
@@ -118,13 +118,14 @@ fn output_derivatives_are_the_outputs_rate_of_change() {
     let f = model::derivatives(p, &x, &u);
     let dt = 1e-9;
     let value = |x: &model::State, i: usize| {
-        if i < 7 {
+        if i < model::N_OUTPUT_STATES {
             x[i]
         } else {
-            model::outputs(p, x, &u).to_array()[i - 7]
+            model::outputs(p, x, &u).to_array()[i - model::N_OUTPUT_STATES]
         }
     };
-    for (i, &vr) in STATE_VRS.iter().chain(&FLOW_VRS).enumerate() {
+    let output_states = &STATE_VRS[..model::N_OUTPUT_STATES];
+    for (i, &vr) in output_states.iter().chain(&FLOW_VRS).enumerate() {
         let got = v.output_derivative(vr, 1).unwrap();
         let fd = (value(&(x + f * dt), i) - value(&(x - f * dt), i)) / (2.0 * dt);
         let scale = fd.abs().max(1e-12 * (value(&x, i).abs() / dt));
