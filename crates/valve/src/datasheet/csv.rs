@@ -215,6 +215,15 @@ pub fn figures(sheet: &DataSheet, w: &mut dyn Write) -> std::io::Result<()> {
         yo_for_setting(v, 315.0 * BAR) * 1e3,
         "mm",
     )?;
+    for (setting, r) in &sheet.ramps {
+        let s = Some(*setting);
+        let (t, h, st) = r.as_ref().map_or((f64::NAN, f64::NAN, f64::NAN), |h| {
+            (h.T, bar(h.measured()), bar(h.static_figure()))
+        });
+        row("ramp_hysteresis_duration", s, t, "s")?;
+        row("ramp_hysteresis_at_60lpm", s, h, "bar")?;
+        row("static_hysteresis_at_60lpm", s, st, "bar")?;
+    }
     for c in &sheet.characteristics {
         let s = Some(c.setting);
         let (h, hq) = c.hysteresis();

@@ -3,7 +3,8 @@
 
 use super::characteristic::{characteristic, Characteristic};
 use super::dynamics::{transient, Scenario, Transient};
-use super::equilibrium::setting_of;
+use super::equilibrium::{setting_of, yo_for_setting};
+use super::hysteresis::{self, RampHysteresis};
 use super::nonlinear::{check, NonlinearCheck};
 use super::parallel;
 use super::stability::{row, StabilityPoint};
@@ -28,6 +29,9 @@ pub struct Config {
     /// the least damped points of the finer map.
     pub nonlinear_t3: bool,
     pub nonlinear_worst: usize,
+    /// The hysteresis a user measures (docs/model.md section 10) at each p-Q
+    /// setting: the duration of each direction of the flow ramp [s]; `None` for none.
+    pub ramp_T: Option<f64>,
     /// Transients: communication step [s], end time [s], whether to run S3.
     pub dyn_dt: f64,
     pub dyn_end: f64,
@@ -51,7 +55,8 @@ impl Default for Config {
     /// steps; stability on the target grid {50, 100, 150, 200, 250, 315} bar x
     /// {2, 5, 10, 20, 40, 60, 90, 120} L/min and on a 5 bar x 2 L/min map; a
     /// nonlinear check at every target-grid point and the 6 least damped map points;
-    /// S1 and S3 over 1.5 s sampled every 0.1 ms.
+    /// the hysteresis of a 20 s flow ramp each way at every p-Q setting; S1 and S3
+    /// over 1.5 s sampled every 0.1 ms.
     fn default() -> Self {
         Config {
             pq_settings: scaled(&[50.0, 100.0, 200.0, 315.0], BAR),
@@ -62,6 +67,7 @@ impl Default for Config {
             map_flows: grid(2.0, 120.0, 2.0, LPM),
             nonlinear_t3: true,
             nonlinear_worst: 6,
+            ramp_T: Some(20.0),
             dyn_dt: 1e-4,
             dyn_end: 1.5,
             s3: true,
@@ -73,7 +79,7 @@ impl Default for Config {
 impl Config {
     /// What a search needs to judge a candidate: the p-Q curves on a coarse flow
     /// grid (same end points), the target stability grid, S1 to 0.9 s on a 1 ms
-    /// grid; no map, no nonlinear checks, no S3.
+    /// grid; no map, no nonlinear checks, no flow ramps, no S3.
     #[must_use]
     pub fn screening() -> Self {
         Config {
@@ -87,6 +93,7 @@ impl Config {
             map_flows: Vec::new(),
             nonlinear_t3: false,
             nonlinear_worst: 0,
+            ramp_T: None,
             dyn_dt: 1e-3,
             dyn_end: 0.9,
             s3: false,
@@ -109,6 +116,9 @@ pub struct DataSheet {
     pub map: Vec<StabilityPoint>,
     /// Nonlinear checks.
     pub nonlinear: Vec<NonlinearCheck>,
+    /// The hysteresis of the flow ramp of [`Config::ramp_T`] at each p-Q setting
+    /// [Pa], against the static figure (`Err`: why there is none).
+    pub ramps: Vec<(f64, Result<RampHysteresis, String>)>,
     /// The S1 and S3 transients (`Err`: the integration failed, why).
     pub s1: Result<Transient, String>,
     pub s3: Option<Result<Transient, String>>,
@@ -123,10 +133,12 @@ enum Job {
     Pq(f64),
     T3(f64),
     Map(f64),
+    Ramp(f64, f64),
 }
 
 enum Done {
     Dyn(Result<Transient, String>),
+    Ramp(Result<RampHysteresis, String>),
     Pq(Option<Characteristic>),
     Rows(Vec<StabilityPoint>),
 }
@@ -143,11 +155,19 @@ pub fn compute(p: &Params, cfg: &Config) -> DataSheet {
     jobs.extend(cfg.map_settings.iter().map(|&s| Job::Map(s)));
     jobs.extend(cfg.t3_settings.iter().map(|&s| Job::T3(s)));
     jobs.extend(cfg.pq_settings.iter().map(|&s| Job::Pq(s)));
+    if let Some(t) = cfg.ramp_T {
+        jobs.extend(cfg.pq_settings.iter().map(|&s| Job::Ramp(s, t)));
+    }
     let done = parallel::map(&jobs, cfg.threads, |job| match *job {
         Job::Dyn(sc) => Done::Dyn(transient(p, sc, cfg.dyn_dt, cfg.dyn_end)),
         Job::Pq(s) => Done::Pq(characteristic(p, s, &cfg.pq_flows).ok()),
         Job::T3(s) => Done::Rows(row(p, s, &cfg.t3_flows).unwrap_or_default()),
         Job::Map(s) => Done::Rows(row(p, s, &cfg.map_flows).unwrap_or_default()),
+        Job::Ramp(s, t) => Done::Ramp(
+            p.with_yo(yo_for_setting(p.values(), s))
+                .map_err(|e| e.to_string())
+                .and_then(|ps| hysteresis::ramp(&ps, t).map_err(|e| e.to_string())),
+        ),
     });
     let mut sheet = DataSheet {
         params: *p,
@@ -156,6 +176,7 @@ pub fn compute(p: &Params, cfg: &Config) -> DataSheet {
         t3: Vec::new(),
         map: Vec::new(),
         nonlinear: Vec::new(),
+        ramps: Vec::new(),
         s1: Err("not run".into()),
         s3: None,
         config: cfg.clone(),
@@ -168,6 +189,7 @@ pub fn compute(p: &Params, cfg: &Config) -> DataSheet {
             (Job::Pq(_), Done::Pq(Some(c))) => sheet.characteristics.push(c),
             (Job::T3(_), Done::Rows(r)) => sheet.t3.extend(r),
             (Job::Map(_), Done::Rows(r)) => sheet.map.extend(r),
+            (Job::Ramp(s, _), Done::Ramp(r)) => sheet.ramps.push((*s, r)),
             _ => {}
         }
     }

@@ -49,6 +49,25 @@ impl DataSheet {
                 if c.complete() { "" } else { " (INCOMPLETE)" }
             );
         }
+        if let Some(t) = self.config.ramp_T {
+            let _ = writeln!(
+                s,
+                "hysteresis a user measures: DCV closed, the flow ramped 5 -> 120 -> 5 L/min, {t} s each way, P up minus P down at 60 L/min (static: the rising minus the falling steady state at 60 L/min):"
+            );
+            for (setting, r) in &self.ramps {
+                let _ = match r {
+                    Ok(h) => writeln!(
+                        s,
+                        "  {:5.0} bar: {:.3} bar (static {:.3} bar, {:+.1} %)",
+                        bar(*setting),
+                        bar(h.measured()),
+                        bar(h.static_figure()),
+                        100.0 * h.relative_error()
+                    ),
+                    Err(e) => writeln!(s, "  {:5.0} bar: failed: {e}", bar(*setting)),
+                };
+            }
+        }
         let mode = |m: Option<&StabilityPoint>| {
             m.and_then(|p| p.worst().map(|w| (p, w))).map_or("-".to_string(), |(p, w)| {
                 format!(

@@ -11,6 +11,7 @@ mod common;
 mod csv_files;
 mod dynamics;
 mod engine;
+mod hysteresis;
 mod oracle;
 mod readme_figures;
 mod ringing;
