@@ -8,7 +8,7 @@ import ctypes
 
 import numpy as np
 
-STATES = ["P", "P1", "P2", "x", "vx", "y", "vy"]
+STATES = ["P", "P1", "P2", "x", "vx", "y", "vy", "z"]
 INPUTS = ["av", "Qp", "Pt"]
 FLOWS = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"]
 
@@ -38,24 +38,24 @@ class MEProbe:
         while self.fmu.newDiscreteStates()[0]:  # newDiscreteStatesNeeded
             pass
         self.fmu.enterContinuousTimeMode()
-        self._x = (ctypes.c_double * 7)()
-        self._dx = (ctypes.c_double * 7)()
+        self._x = (ctypes.c_double * len(STATES))()
+        self._dx = (ctypes.c_double * len(STATES))()
 
     def get(self, names):
         return self.fmu.getReal([self.vr[n] for n in names])
 
     def evaluate(self, states, inputs):
-        """states (7, n), inputs (3, n) -> derivatives (7, n), flows (7, n) in FLOWS order."""
+        """states (8, n), inputs (3, n) -> derivatives (8, n), flows (7, n) in FLOWS order."""
         n = states.shape[1]
-        der = np.empty((7, n))
+        der = np.empty((len(STATES), n))
         out = np.empty((len(FLOWS), n))
         vr_in = [self.vr[k] for k in INPUTS]
         vr_out = [self.vr[k] for k in FLOWS]
         for i in range(n):
             self.fmu.setReal(vr_in, list(inputs[:, i]))
             self._x[:] = list(states[:, i])
-            self.fmu.setContinuousStates(self._x, 7)
-            self.fmu.getDerivatives(self._dx, 7)
+            self.fmu.setContinuousStates(self._x, len(STATES))
+            self.fmu.getDerivatives(self._dx, len(STATES))
             der[:, i] = self._dx[:]
             out[:, i] = self.fmu.getReal(vr_out)
         return der, out

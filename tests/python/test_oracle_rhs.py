@@ -4,8 +4,9 @@ own fmi2GetDerivatives (Model Exchange) and its flow outputs must equal the orac
 
 The samples (oracle/samples.py) cover the seat and stroke contact regions of both lifts
 (x < 0, x > xmax, y < 0, y > ymax, and exactly on them), both signs of both velocities over six
-decades, every pressure above and below its neighbours, and pressure differences within a few
-dptr (the regularisation of the turbulent orifices and the jet forces).
+decades (and exactly 0), every pressure above and below its neighbours, pressure differences
+within a few dptr (the regularisation of the turbulent orifices and the jet forces), and the
+presliding displacement z of the friction inside its band and on its bounds.
 
 Tolerance, 1e-9 relative to the size of the summed terms. Each derivative is
 factor * (t1 + t2 + ...) (oracle.valve.Terms). Its value is only defined to the rounding of
@@ -32,7 +33,7 @@ from oracle.params import FIRST_SET, VARIANT, Params
 N = 5000  # samples per parameter set
 REL = 1e-9
 SHARE = 1e-3
-STATES = ["P", "P1", "P2", "x", "vx", "y", "vy"]
+STATES = ["P", "P1", "P2", "x", "vx", "y", "vy", "z"]
 CASES = {"defaults": {}, "first_set": FIRST_SET, "variant": VARIANT}
 
 
@@ -53,13 +54,14 @@ def case(request, unzipdir, md):
 def test_samples_cover_the_contact_regions_and_signs(case):
     """The comparison below is only as good as its samples: each region must be there."""
     _, p, s, u, _, _ = case
-    P, P1, P2, x, vx, y, vy = s
+    P, P1, P2, x, vx, y, vy, z = s
     av, _, Pt = u
     need = {
         "x < 0": x < 0, "x > xmax": x > p.xmax, "x = 0": x == 0, "0 < x < xmax": (x > 0) & (x < p.xmax),
         "y < 0": y < 0, "y > ymax": y > p.ymax, "y = 0": y == 0, "0 < y < ymax": (y > 0) & (y < p.ymax),
         "vx < 0": vx < 0, "vx > 0": vx > 0, "vy < 0": vy < 0, "vy > 0": vy > 0,
-        "|vx| < vs": np.abs(vx) < p.vs,
+        "z = -delta": z == -p.delta, "z = delta": z == p.delta, "z = 0": z == 0,
+        "|z| < delta": np.abs(z) < p.delta, "vx = 0": vx == 0,
         "P < P1": P < P1, "P > P1": P > P1, "P1 < P2": P1 < P2, "P1 > P2": P1 > P2,
         "P < Pt": P < Pt, "P2 < Pt": P2 < Pt, "P1 < 0": P1 < 0,
         "|P - P1| < dptr": np.abs(P - P1) < p.dptr, "|P1 - P2| < dptr": np.abs(P1 - P2) < p.dptr,

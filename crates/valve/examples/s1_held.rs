@@ -71,9 +71,9 @@ fn reference(params: Params, n: usize, dt: f64) -> Vec<[f64; N_STATES]> {
 
 /// Largest difference per state over the grid.
 fn max_diff<'a>(xs: impl Iterator<Item = &'a State>, r: &[[f64; N_STATES]]) -> [f64; N_STATES] {
-    let mut worst = [0.0f64; 7];
+    let mut worst = [0.0f64; N_STATES];
     for (x, yr) in xs.zip(r) {
-        for i in 0..7 {
+        for i in 0..N_STATES {
             worst[i] = worst[i].max((x[i] - yr[i]).abs());
         }
     }

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use std::ops::ControlFlow;
 
 /// Nominal magnitude of each state, in its unit: the absolute tolerance is
-/// `rtol * NOMINAL` (0.1 Pa, 0.1 nm, 3.4 um/s, 0.1 nm, 0.75 um/s, 1 pm at rtol 1e-6).
+/// `rtol * NOMINAL` (0.1 Pa, 0.1 nm, 3.4 um/s, 0.1 nm, 0.75 um/s, 0.1 nm at rtol 1e-6).
 ///
 /// The velocities' nominals follow from the positions': a velocity error `dv` moves
 /// a stage of natural frequency `w` by about `dv / w`, so the velocity tolerance
@@ -21,12 +21,14 @@ use std::ops::ControlFlow;
 /// without making the positions or pressures more accurate (the Radau5 oracle test
 /// measures the error).
 ///
-/// The presliding displacement `z` (|z| <= delta = 0.1 um by default) gets 1e-6 m: an
-/// error `dz` changes the friction force by `Fc dz / delta`, and at 1e-6 m x rtol it
-/// stays 1e-5 of `delta` at rtol 1e-6 and 1 % of it at the coarsest tolerances a
-/// user sets (1e-3), where an absolute tolerance the size of `x`'s (1e-4 m x rtol)
-/// would let it reach `delta` itself.
-pub const NOMINAL: [f64; N_STATES] = [1e5, 1e5, 1e5, 1e-4, 3.4, 1e-4, 0.75, 1e-6];
+/// The presliding displacement `z` (|z| <= delta = 0.1 um by default) gets the lift's
+/// 1e-4 m, by the force its error makes: an error `dz` changes the friction force by
+/// `Fc dz / delta` (1e8 N/m at 100 bar in the first cavity), an error `dx` the spring
+/// and cavity force by `ms w^2 dx` (7e7 N/m, the main stage above), so equal absolute
+/// tolerances weigh both alike (0.01 N at rtol 1e-6). A tighter one (1e-6 m) only
+/// costs steps: S1 took 1,585 steps (372 rejected) instead of 1,078 (196) at 1e-4 m,
+/// and the hysteresis of the flow ramps is the same to 1e-4 bar.
+pub const NOMINAL: [f64; N_STATES] = [1e5, 1e5, 1e5, 1e-4, 3.4, 1e-4, 0.75, 1e-4];
 
 /// The natural frequencies [rad/s] of the main stage and the pilot stage of `p`:
 /// `sqrt((kx + As^2 B (1/V + 1/V1)) / ms)` and `sqrt((ky + aP0^2 B / V2) / my)`

@@ -18,8 +18,8 @@ from . import valve
 # bar), 0.1 mm on the lifts (the FMU's nominal; S1 lifts x to 0.14 mm, y to 0.05 mm) and 0.1 m/s
 # on the velocities (S1's peaks: |vx| 0.03 m/s, |vy| 0.07 m/s with the first set): each at or
 # above the state's size in S1, so that the absolute floor never loosens the relative control
-# where the state matters.
-ATOL_SCALE = np.array([1e5, 1e5, 1e5, 1e-4, 0.1, 1e-4, 0.1])
+# where the state matters; 1e-7 m (delta, its band) on the presliding displacement z.
+ATOL_SCALE = np.array([1e5, 1e5, 1e5, 1e-4, 0.1, 1e-4, 0.1, 1e-7])
 
 
 def segments(breakpoints):
@@ -34,12 +34,12 @@ def segments(breakpoints):
 
 def run(p, av_breakpoints, Qp, Pt, t_eval, rtol=1e-8, s0=None):
     """Integrates docs/model.md's equations from the rest state (section 8: P = P1 = P2 = Pt,
-    x = y = vx = vy = 0) or s0, with av piecewise linear and Qp, Pt constant. Returns the states
-    (7, len(t_eval)) at t_eval (which must lie inside the breakpoints' span) and the number of
-    RHS evaluations."""
-    s = np.array([Pt, Pt, Pt, 0.0, 0.0, 0.0, 0.0] if s0 is None else s0, dtype=float)
+    x = y = vx = vy = 0, z = 0) or s0, with av piecewise linear and Qp, Pt constant. Returns the
+    states (8, len(t_eval)) at t_eval (which must lie inside the breakpoints' span) and the number
+    of RHS evaluations."""
+    s = np.array([Pt, Pt, Pt, 0.0, 0.0, 0.0, 0.0, 0.0] if s0 is None else s0, dtype=float)
     t_eval = np.asarray(t_eval, dtype=float)
-    out = np.full((7, len(t_eval)), np.nan)
+    out = np.full((len(s), len(t_eval)), np.nan)
     nfev = 0
     for t0, t1, v0, v1 in segments(av_breakpoints):
         slope = (v1 - v0) / (t1 - t0)

@@ -4,7 +4,8 @@ They cover what a valve run meets and the corners where a wrong term hides: ever
 above and below its neighbours (P vs P1, P1 vs P2, P and P2 vs Pt), differences near the
 regularisation pressure dptr, a negative P1 (the max(P1, 0) of the friction (14)), both lifts in
 the seat and stroke contact regions (slightly below 0 and above the stroke) and exactly on
-them, and both signs of both velocities over six decades (through vs of the friction law).
+them, both signs of both velocities over six decades, and the presliding displacement z of the
+friction (14) over its band [-delta, delta], exactly on either bound and at 0.
 """
 
 from __future__ import annotations
@@ -56,7 +57,7 @@ def _pressures(rng, n, dptr):
 
 
 def random_points(p, n, seed):
-    """n states (7, n) and inputs (3, n) for the parameters p (an oracle Params)."""
+    """n states (8, n) and inputs (3, n) for the parameters p (an oracle Params)."""
     rng = np.random.default_rng(seed)
     P, P1, P2, Pt = _pressures(rng, n, p.dptr)
     x = _lift(rng, n, p.xmax)
@@ -65,4 +66,10 @@ def random_points(p, n, seed):
     vy = _signed_log(rng, n, 1e-6, 3.0)
     av = np.where(rng.random(n) < 0.3, 0.0, rng.uniform(0.0, 4e-5, n))
     Qp = rng.uniform(0.0, 2e-3, n)  # 0 to 120 L/min
-    return np.array([P, P1, P2, x, vx, y, vy]), np.array([av, Qp, Pt])
+    # 70 % inside the band, 30 % exactly on -delta, 0 or +delta
+    z = np.where(
+        rng.random(n) < 0.7,
+        rng.uniform(-p.delta, p.delta, n),
+        rng.choice([-p.delta, 0.0, p.delta], n),
+    )
+    return np.array([P, P1, P2, x, vx, y, vy, z]), np.array([av, Qp, Pt])

@@ -3,8 +3,9 @@
 Every function takes numpy arrays and broadcasts, so one call evaluates many states; or Python
 floats (one state), evaluated with `math` (the integrator's calls: ~10x faster than numpy on
 one-element arrays; test_oracle_rhs checks that both give the same values).
-A state `s` is the sequence (P, P1, P2, x, vx, y, vy) (each an array of the same shape, or the
-rows of a (7, n) array); the inputs `u` are (av, Qp, Pt); `p` is an `oracle.params.Params`.
+A state `s` is the sequence (P, P1, P2, x, vx, y, vy, z) (each an array of the same shape, or
+the rows of an (8, n) array; z is the presliding displacement of the friction (14)); the inputs
+`u` are (av, Qp, Pt); `p` is an `oracle.params.Params`.
 
 Each equation is returned as its list of terms (`Terms`), so that a test can compare the sum
 with the FMU against the size of what was summed: a sum of terms is only defined to the rounding
@@ -30,7 +31,6 @@ class _Floats:
 
     sqrt = staticmethod(math.sqrt)
     abs = staticmethod(abs)
-    tanh = staticmethod(math.tanh)
     maximum = staticmethod(max)
     minimum = staticmethod(min)
 
@@ -112,7 +112,7 @@ def areas(s, p):
 def flows(s, u, p, a=None):
     """The flows of section 3 [m^3/s] and Qrv = Qts + Qtp + Ql (section 2), by output name;
     `a` the areas(s, p) if already known."""
-    P, P1, P2, _x, _vx, _y, _vy = s
+    P, P1, P2, _x, _vx, _y, _vy, _z = s
     av, _Qp, Pt = u
     a = areas(s, p) if a is None else a
     Qts = turb(p.Cds, a["as"], P - Pt, p)  # (4)
@@ -152,7 +152,7 @@ def jet(Cd, Cc, angle, area, dp, p):
 def forces_main(s, u, p, a=None):
     """The forces on the main piston in (7) [N], each with the sign it has in
     ms dvx/dt = Fp - Fs - Fx - Ff - Fjx + Frx."""
-    P, P1, _P2, x, vx, _y, _vy = s
+    P, P1, _P2, x, vx, _y, _vy, z = s
     _av, _Qp, Pt = u
     a = areas(s, p) if a is None else a
     m = _ops(vx)
@@ -163,7 +163,8 @@ def forces_main(s, u, p, a=None):
         # (8)-(9): the clearance flow As vx through a1 with the Reynolds-dependent coefficient
         "Fx": p.rho * p.As**3 / (2 * p.a1**2)
         * (TUBE_TURBULENT * vx * m.abs(vx) + TUBE_LAMINAR * p.Ls * p.nu * p.a1 * vx / (p.As * p.deq2)),
-        "Ff": Fc * m.tanh(vx / p.vs),  # (14), regularised Coulomb friction
+        # (14), Coulomb friction by the presliding state z: Fc z / delta + s1 dz/dt
+        "Ff": Fc * z / p.delta + p.s1 * dz(vx, z, p),
         "Fjx": jet(p.Cds, p.Cc1, p.alpha, a["as"], P - Pt, p),
         "Frx": stop(x, vx, 0.0, p.xmax, p.kc, p.cx),
     }
@@ -172,7 +173,7 @@ def forces_main(s, u, p, a=None):
 def forces_pilot(s, u, p, a=None):
     """The forces on the pilot poppet in (19) [N], each with the sign it has in
     my dvy/dt = Fp2 - Fsy - Fy - Fjy + Fry."""
-    _P, _P1, P2, _x, _vx, y, vy = s
+    _P, _P1, P2, _x, _vx, y, vy, _z = s
     _av, _Qp, Pt = u
     a = areas(s, p) if a is None else a
     aP = a["aP"]
@@ -186,7 +187,12 @@ def forces_pilot(s, u, p, a=None):
     }
 
 
-# ---- sections 5-7: the seven derivatives ----------------------------------------------------
+def dz(vx, z, p):
+    """The presliding rate of (14), section 6: dz/dt = vx - |vx| z / delta [m/s]."""
+    return vx - _ops(vx).abs(vx) * z / p.delta
+
+
+# ---- sections 5-7: the eight derivatives ----------------------------------------------------
 
 
 @dataclass
@@ -205,9 +211,9 @@ class Terms:
 
 
 def derivative_terms(s, u, p):
-    """The right-hand side of (1), (15), (17), (7), (19) as `Terms`, in state order
-    (dP, dP1, dP2, dx, dvx, dy, dvy)."""
-    _P, _P1, _P2, x, vx, y, vy = s
+    """The right-hand side of (1), (15), (17), (7), (19) and (14) as `Terms`, in state order
+    (dP, dP1, dP2, dx, dvx, dy, dvy, dz)."""
+    _P, _P1, _P2, x, vx, y, vy, z = s
     _av, Qp, _Pt = u
     a = areas(s, p)
     q = flows(s, u, p, a)
@@ -226,11 +232,13 @@ def derivative_terms(s, u, p):
         Terms(1.0, [vy]),  # dy/dt = vy
         # (19)
         Terms(1.0 / p.my, [fp["Fp2"], -fp["Fsy"], -fp["Fy"], -fp["Fjy"], fp["Fry"]]),
+        # (14): the presliding displacement
+        Terms(1.0, [vx, -_ops(vx).abs(vx) * z / p.delta]),
     ]
 
 
 def rhs(s, u, p):
-    """ds/dt (7 rows) of docs/model.md's equations at the state s and inputs u."""
+    """ds/dt (8 rows) of docs/model.md's equations at the state s and inputs u."""
     return np.array([t.value() for t in derivative_terms(s, u, p)])
 
 

@@ -2,7 +2,11 @@
 //! (the one a constant-input simulation rests in, friction `tanh(0) = 0`) with
 //! the three pressures raised by 1 %, simulated for 0.2 s with the inputs held.
 //! The disturbance of the pilot lift `y` either decays or ends in a limit cycle,
-//! whose amplitude is measured over the last 20 ms.
+//! whose amplitude is measured over the last 20 ms. Decayed means come to rest:
+//! the presliding friction (14) may hold the piston at a neighbouring equilibrium
+//! (every `(x, z)` inside the friction band whose forces balance is one), so the
+//! motion over the last window is measured about the state the run ends in, not
+//! about `x_eq`.
 #![allow(non_snake_case)]
 
 use super::equilibrium::{self, Branch};
@@ -29,7 +33,8 @@ pub struct NonlinearCheck {
     pub Qp: f64,
     /// The steady pilot lift [m].
     pub y_eq: f64,
-    /// Largest `|y - y_eq|` in the first and in the last [`WINDOW`] [m].
+    /// Largest `|y - y_eq|` in the first [`WINDOW`], and largest `|y - y_end|` in
+    /// the last (`y_end`: `y` at the end of the run) [m].
     pub a_start: f64,
     pub a_end: f64,
     /// Half the peak-to-peak `y` in the last window [m]: the limit-cycle
@@ -71,7 +76,7 @@ pub fn check_from(p: &Params, setting: f64, Qp: f64, x_eq: &State) -> Option<Non
     }
     let y_eq = x_eq[idx::Y];
     let mut sim = ValveSim::with_state(*p, equilibrium::inputs(Qp), 0.0, x0, 1e-6).ok()?;
-    let (mut a_start, mut a_end) = (0.0_f64, 0.0_f64);
+    let mut a_start = 0.0_f64;
     let (mut y_lo, mut y_hi) = (f64::INFINITY, f64::NEG_INFINITY);
     let (mut p_lo, mut p_hi) = (f64::INFINITY, f64::NEG_INFINITY);
     sim.advance_to_with(DURATION, |t, x| {
@@ -80,7 +85,6 @@ pub fn check_from(p: &Params, setting: f64, Qp: f64, x_eq: &State) -> Option<Non
             a_start = a_start.max(dy);
         }
         if t >= DURATION - WINDOW {
-            a_end = a_end.max(dy);
             y_lo = y_lo.min(x[idx::Y]);
             y_hi = y_hi.max(x[idx::Y]);
             p_lo = p_lo.min(x[idx::P]);
@@ -88,6 +92,8 @@ pub fn check_from(p: &Params, setting: f64, Qp: f64, x_eq: &State) -> Option<Non
         }
     })
     .ok()?;
+    let y_end = sim.state()[idx::Y];
+    let a_end = (y_hi - y_end).max(y_end - y_lo);
     Some(NonlinearCheck {
         setting,
         Qp,

@@ -105,7 +105,7 @@ impl DataSheet {
                 "nonlinear 1 % perturbation, 0.2 s: {decayed} of {} decay{}",
                 self.nonlinear.len(),
                 worst.map_or(String::new(), |w| format!(
-                    "; slowest at {:.0} bar, {:.0} L/min: |y - y_eq| {:.2e} -> {:.2e} m",
+                    "; slowest at {:.0} bar, {:.0} L/min: |y - y_eq| {:.2e} m, then |y - y_end| {:.2e} m",
                     bar(w.setting),
                     lpm(w.Qp),
                     w.a_start,
