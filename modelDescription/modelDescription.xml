@@ -348,7 +348,7 @@
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="delta" valueReference="216" causality="parameter" variability="fixed" initial="exact"
-      description="Presliding displacement of the piston friction, dz/dt = vx - |vx| z / delta, Ff = Fc z / delta + s1 dz/dt, (14); must be > 0">
+      description="Presliding displacement of the piston friction, dz/dt = vx - abs(vx) z / delta, Ff = Fc z / delta + s1 dz/dt, (14); must be > 0">
       <Real declaredType="Length" unit="m" displayUnit="mm" start="1e-7" min="0"/>
     </ScalarVariable>
     <!-- index 35 -->
@@ -464,7 +464,7 @@
 
     <!-- index 57 -->
     <ScalarVariable name="steady_init" valueReference="400" causality="parameter" variability="fixed" initial="exact"
-      description="Start at the equilibrium for the inputs at the start time (all derivatives zero) instead of the rest state P = P1 = P2 = Pt, x = y = vx = vy = 0">
+      description="Start at the equilibrium for the inputs at the start time (all derivatives zero) instead of the rest state P = P1 = P2 = Pt, x = y = vx = vy = z = 0; of the equilibria the friction holds, the one on the rising branch (z = +delta, the friction against the opening), on which p_set is defined">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- State derivatives (Model Exchange), in the order of the state vector: the continuous
@@ -541,7 +541,7 @@
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="der(z)" valueReference="307" causality="local" variability="continuous" initial="calculated"
-      description="Time derivative of the state z, dz/dt = vx - |vx| z / delta, (14)">
+      description="Time derivative of the state z, dz/dt = vx - abs(vx) z / delta, (14)">
       <Real unit="m/s" derivative="70"/>
     </ScalarVariable>
   </ModelVariables>

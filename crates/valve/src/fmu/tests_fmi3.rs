@@ -281,3 +281,35 @@ fn inputs_set_by_the_hook_are_followed_inside_the_step() {
     );
     assert_eq!(coarse.time(), 0.02);
 }
+
+/// A restored FMU state must have every state finite and the presliding
+/// displacement within twice its band, `|z| <= 2 delta` (the law keeps
+/// `|z| <= delta`; an integrator step may end a little outside); both
+/// interfaces. The check is `validate_restored`, run by the layers after the
+/// bytes of fmi2DeSerializeFMUstate / fmi3DeserializeFMUState are decoded.
+#[test]
+fn a_restored_state_needs_z_within_twice_its_band() {
+    let delta = model::Params::default().values().delta;
+    let x = |z: f64| [100e5, 95e5, 90e5, 1e-4, 0.01, 2e-5, 1e-3, z];
+    for (z, ok) in [
+        (0.0, true),
+        (-delta, true),
+        (1.9 * delta, true),
+        (2.1 * delta, false),
+        (-5.0 * delta, false),
+    ] {
+        let me = me_at(&x(z));
+        let r = me.validate_restored();
+        assert_eq!(r.is_ok(), ok, "Model Exchange, z = {z}: {r:?}");
+        if let Err(e) = r {
+            assert!(e.message.contains("|z| > 2 delta"), "{}", e.message);
+        }
+    }
+    // Co-Simulation: the state of a running simulation, replaced.
+    let mut v = moving();
+    let mut s = *v.sim_mut().unwrap().state();
+    assert!(v.validate_restored().is_ok());
+    s[model::idx::Z] = 3.0 * delta;
+    v.sim_mut().unwrap().set_state(s).unwrap();
+    assert!(v.validate_restored().is_err(), "CS with z = 3 delta");
+}
