@@ -14,7 +14,9 @@ import util
 
 FMU3 = util.ROOT / "target" / "fmu" / "fmi3" / "pilot_valve.fmu"
 
-STATES = ["P", "P1", "P2", "x", "vx", "y", "vy"]
+# the continuous states; the last, the friction's presliding displacement z, is no output
+STATES = ["P", "P1", "P2", "x", "vx", "y", "vy", "z"]
+OUTPUT_STATES = STATES[:7]
 DERS = [f"der({s})" for s in STATES]
 INPUTS = ["av", "Qp", "Pt"]
 FLOWS = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"]

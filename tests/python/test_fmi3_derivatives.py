@@ -7,7 +7,7 @@ against differences of the outputs along the FMU's own trajectory."""
 import numpy as np
 
 import fmi3util
-from fmi3util import DERS, FLOWS, INPUTS, STATES
+from fmi3util import DERS, FLOWS, INPUTS, OUTPUT_STATES, STATES
 
 INPUT_SCALE = {"av": 1e-5, "Qp": 5e-4, "Pt": 1e5}
 
@@ -72,7 +72,7 @@ def test_model_exchange_jacobian_both_ways_against_finite_differences():
             knowns = STATES + INPUTS
             scales = list(m.nominals()) + [INPUT_SCALE[n] for n in INPUTS]
             worst = check(m, DERS + STATES + FLOWS, knowns, scales)
-            print(f"\n{label}: 21 x 10 Jacobian, worst scaled relative deviation {worst:.1e}")
+            print(f"\n{label}: {len(DERS + STATES + FLOWS)} x {len(knowns)} Jacobian, worst scaled relative deviation {worst:.1e}")
         finally:
             m.free()
 
@@ -86,7 +86,7 @@ def test_co_simulation_jacobian_and_output_derivatives():
             s.step(1e-3)
         s.set(av=5e-6)
         s.step(1e-3)
-        outs = STATES + FLOWS
+        outs = OUTPUT_STATES + FLOWS
         # Inputs to outputs (the states held): both ways, against differences of fmi3GetFloat64.
         uv, kv = s.refs(outs), s.refs(INPUTS)
         cols = np.array([s.fmu.getDirectionalDerivative(uv, kv, list(np.eye(3)[j])) for j in range(3)]).T

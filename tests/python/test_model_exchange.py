@@ -15,7 +15,10 @@ import pytest
 import util
 from conftest import S1_OUTPUTS, simulate_s1
 
-STATES = ["P", "P1", "P2", "x", "vx", "y", "vy"]
+# the continuous states; the last, the friction's presliding displacement z, is no output
+STATES = ["P", "P1", "P2", "x", "vx", "y", "vy", "z"]
+OUTPUT_STATES = STATES[:7]
+NX = len(STATES)
 DERS = [f"der({s})" for s in STATES]
 INPUTS = ["av", "Qp", "Pt"]
 FLOWS = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"]
@@ -88,7 +91,9 @@ def test_model_description_declares_model_exchange(md):
     assert [d.variable.name for d in md.derivatives] == DERS
     assert [d.variable.derivative.name for d in md.derivatives] == STATES
     nominal = {v.name: float(v.nominal) for v in md.modelVariables if v.name in STATES}
-    assert nominal == {"P": 1e7, "P1": 1e7, "P2": 1e7, "x": 1e-4, "vx": 1e-2, "y": 1e-4, "vy": 1e-2}
+    assert nominal == {
+        "P": 1e7, "P1": 1e7, "P2": 1e7, "x": 1e-4, "vx": 1e-2, "y": 1e-4, "vy": 1e-2, "z": 1e-7
+    }
     assert md.numberOfEventIndicators == 0
 
 
@@ -232,18 +237,24 @@ def test_linearisation_of_the_open_steady_valve(open_steady):
     assert np.all(np.abs(m.derivatives()) * 1e-3 < 1e-8 * n), "at equilibrium"
     A = m.jacobian(DERS, STATES)
     B = m.jacobian(DERS, INPUTS)
-    C = m.jacobian(STATES + FLOWS, STATES)
-    D = m.jacobian(STATES + FLOWS, INPUTS)
-    assert A.shape == (7, 7) and B.shape == (7, 3) and C.shape == (14, 7) and D.shape == (14, 3)
-    assert np.array_equal(C[:7], np.eye(7)) and np.all(D[:7] == 0), "state outputs"
-    assert np.array_equal(A[3], np.eye(7)[4]) and np.array_equal(A[5], np.eye(7)[6])
+    C = m.jacobian(OUTPUT_STATES + FLOWS, STATES)
+    D = m.jacobian(OUTPUT_STATES + FLOWS, INPUTS)
+    assert A.shape == (NX, NX) and B.shape == (NX, 3) and C.shape == (14, NX) and D.shape == (14, 3)
+    assert np.array_equal(C[:7], np.eye(NX)[:7]) and np.all(D[:7] == 0), "state outputs"
+    assert np.array_equal(A[3], np.eye(NX)[4]) and np.array_equal(A[5], np.eye(NX)[6])
+    # the piston rests, held by the friction: dz/dt = vx, the row of dx/dt (docs/model.md 10)
+    assert np.array_equal(A[7], np.eye(NX)[4]), "held piston"
     eig = np.linalg.eigvals(A)
     print("eigenvalues of A [1/s]:", ", ".join(f"{e.real:.4g}{e.imag:+.4g}j" for e in sorted(eig, key=lambda e: e.real)))
-    assert np.all(eig.real < 0), eig
+    # x - z is neutral (every (x, z) with the same net force is an equilibrium): one eigenvalue
+    # zero to rounding, left out; every other one stable
+    k = int(np.argmin(np.abs(eig)))
+    assert abs(eig[k]) < 1e-6 * np.max(np.abs(eig)), eig
+    assert np.all(np.delete(eig, k).real < 0), eig
 
     # A against central finite differences of fmi2GetDerivatives, scaled by the nominals.
-    A_fd = np.zeros((7, 7))
-    for j in range(7):
+    A_fd = np.zeros((NX, NX))
+    for j in range(NX):
         h = 1e-6 * n[j]
         xp, xm = x0.copy(), x0.copy()
         xp[j] += h
@@ -256,7 +267,7 @@ def test_linearisation_of_the_open_steady_valve(open_steady):
     m.set_states(x0)
     S = np.diag(1 / n) @ A @ np.diag(n)
     S_fd = np.diag(1 / n) @ A_fd @ np.diag(n)
-    for i in range(7):
+    for i in range(NX):
         row = np.max(np.abs(S[i]))
         err = np.max(np.abs(S[i] - S_fd[i])) / row
         assert err < 1e-5, f"row {DERS[i]}: scaled relative deviation {err:.2e}"
@@ -274,7 +285,7 @@ def test_linearisation_of_the_open_steady_valve(open_steady):
         fm = m.derivatives()
         m.fmu.setReal(vr, [u0])
         col = (fp - fm) / (h - lo)
-        for i in range(7):
+        for i in range(NX):
             tol = 1e-5 * max(abs(B[i, j]), 1e-6 * np.max(np.abs(B[i] * [scale[k] for k in INPUTS])) / scale[name])
             assert abs(B[i, j] - col[i]) <= tol + 1e-300, f"d {DERS[i]} / d {name}: {B[i, j]} vs {col[i]}"
 
