@@ -9,13 +9,21 @@ use valve::datasheet::{hysteresis, set_pressure};
 use valve::model::{ParamValues, Params};
 
 fn main() {
-    let ts: Vec<f64> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
-    let ts = if ts.is_empty() { vec![2.0, 20.0, 200.0] } else { ts };
+    let ts: Vec<f64> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
+    let ts = if ts.is_empty() {
+        vec![2.0, 20.0, 200.0]
+    } else {
+        ts
+    };
     for setting in [50.0, 100.0, 200.0, 315.0] {
         let mut v = ParamValues::default();
         for (name, val) in std::env::vars() {
             if let Some(n) = name.strip_prefix("PV_") {
-                v.set(n, val.parse().expect("a number")).expect("a parameter");
+                v.set(n, val.parse().expect("a number"))
+                    .expect("a parameter");
             }
         }
         let v = set_pressure::at(&v, setting * 1e5).expect("yo solved");

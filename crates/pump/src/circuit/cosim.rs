@@ -96,7 +96,13 @@ fn sample(vs: &ValveSim, ps: &PumpSim, valve: &Params) -> CircuitSample {
     let fv = vs.derivatives();
     let po = ps.outputs();
     let fp = ps.derivatives();
-    let dy = CircuitState::from_fn(|i, _| if i < N_STATES { fv[i] } else { fp[i - N_STATES] });
+    let dy = CircuitState::from_fn(|i, _| {
+        if i < N_STATES {
+            fv[i]
+        } else {
+            fp[i - N_STATES]
+        }
+    });
     let o = model::outputs(valve, xv, &vs.inputs());
     CircuitSample {
         t: vs.t(),

@@ -78,7 +78,13 @@ impl OdeSystem<N> for CircuitOde<'_> {
         let (xv, uv, _, xp, up) = self.split(t, y);
         let fv = model::derivatives(self.valve, &xv, &uv);
         let fp = crate::model::pump_derivatives(self.pump, t, &xp, &up);
-        CircuitState::from_fn(|i, _| if i < N_STATES { fv[i] } else { fp[i - N_STATES] })
+        CircuitState::from_fn(|i, _| {
+            if i < N_STATES {
+                fv[i]
+            } else {
+                fp[i - N_STATES]
+            }
+        })
     }
 
     fn jacobian(&self, t: f64, y: &CircuitState) -> (SMatrix<f64, N, N>, CircuitState) {
@@ -86,7 +92,8 @@ impl OdeSystem<N> for CircuitOde<'_> {
         let jv = model::jacobian(self.valve, &xv, &uv);
         let jp = pump_jacobian(self.pump, t, &xp, &up);
         let mut j = SMatrix::<f64, N, N>::zeros();
-        j.fixed_view_mut::<N_STATES, N_STATES>(0, 0).copy_from(&jv.dfdx);
+        j.fixed_view_mut::<N_STATES, N_STATES>(0, 0)
+            .copy_from(&jv.dfdx);
         // valve: d f_v / d Q through its input Qp (column 1 of dfdu)
         j.fixed_view_mut::<N_STATES, 1>(0, I_Q)
             .copy_from(&jv.dfdu.column(1));
@@ -95,7 +102,13 @@ impl OdeSystem<N> for CircuitOde<'_> {
         j.fixed_view_mut::<2, 1>(I_PH, idx::P)
             .copy_from(&jp.dfdu.column(1));
         let ftv = jv.dfdu.column(0) * dav;
-        let ft = CircuitState::from_fn(|i, _| if i < N_STATES { ftv[i] } else { jp.dfdt[i - N_STATES] });
+        let ft = CircuitState::from_fn(|i, _| {
+            if i < N_STATES {
+                ftv[i]
+            } else {
+                jp.dfdt[i - N_STATES]
+            }
+        });
         (j, ft)
     }
 }

@@ -4,13 +4,15 @@
 
 use nalgebra::SMatrix;
 use pump::circuit::cosim::jacobi_circuit;
-use pump::circuit::monolithic::{simulate_circuit, CircuitOde, CircuitSpec, StepInputs, I_PH, I_Q, N};
-use valve::model::N_STATES;
+use pump::circuit::monolithic::{
+    simulate_circuit, CircuitOde, CircuitSpec, StepInputs, I_PH, I_Q, N,
+};
 use pump::circuit::scenario::{circuit_figures, CircuitSchedule, InputMode, T_END};
 use pump::model::{pump_derivatives, pump_jacobian, PumpInputs, PumpState};
 use pump::{PumpParams, N_1500_RPM};
 use rodas::solver::OdeSystem;
 use std::sync::OnceLock;
+use valve::model::N_STATES;
 use valve::model::{self, idx, Inputs, Params};
 
 fn mono() -> &'static pump::circuit::monolithic::CircuitTrajectory {

@@ -176,7 +176,9 @@ fn value_references_are_unique_and_in_their_ranges() {
     for (i, v) in VARIABLES.iter().enumerate() {
         assert_eq!(md::position(v.vr), Some(i), "{}", v.name);
     }
-    assert!(STATE_NAMES[..N_OUTPUT_STATES].iter().all(|n| var(n).vr < 100));
+    assert!(STATE_NAMES[..N_OUTPUT_STATES]
+        .iter()
+        .all(|n| var(n).vr < 100));
     assert!((300..400).contains(&var("z").vr), "a Real local");
     assert_eq!(
         (

@@ -6,7 +6,9 @@
 use super::md;
 use super::valve::{solve_yo, Run, Valve, NO_SLOPE};
 use crate::datasheet::set_pressure;
-use crate::model::{self, Inputs, Outputs, ParamValues, Params, State, N_OUTPUT_STATES, PARAM_SPECS};
+use crate::model::{
+    self, Inputs, Outputs, ParamValues, Params, State, N_OUTPUT_STATES, PARAM_SPECS,
+};
 use fmi_core::{ModelError, Phase, ValueReference};
 use fmi_md::vars::{Bound, Causality, VarType, Variability, VariableInfo};
 

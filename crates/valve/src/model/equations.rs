@@ -73,14 +73,26 @@ pub fn derivatives_generic<S: Scalar>(
     let dz = dz(p, vx, z);
     // (7) main piston
     let Frx = stop(xp, vx, 0.0, p.xmax, p.kc, d.cx);
-    let Fmain =
-        (P - P1) * d.As - (xp + p.xoo) * p.kx - Fx(p, vx) - Ff(p, P1, z, dz) - Fjx(p, f.as_, P - Pt)
-            + Frx;
+    let Fmain = (P - P1) * d.As
+        - (xp + p.xoo) * p.kx
+        - Fx(p, vx)
+        - Ff(p, P1, z, dz)
+        - Fjx(p, f.as_, P - Pt)
+        + Frx;
     // (19) pilot poppet, spring chamber drained to tank
     let aP = area_poppet(p, y);
     let Fry = stop(y, vy, 0.0, p.ymax, p.kc, d.cyc);
     let Fpilot = (P2 - Pt) * aP - (y + p.yo) * p.ky - Fy(p, aP, vy) - Fjy(p, f.app, P2 - Pt) + Fry;
-    [dP, dP1, dP2, vx, Fmain * d.inv_ms, vy, Fpilot * d.inv_my, dz]
+    [
+        dP,
+        dP1,
+        dP2,
+        vx,
+        Fmain * d.inv_ms,
+        vy,
+        Fpilot * d.inv_my,
+        dz,
+    ]
 }
 
 /// The outputs `[Q1, Q2, Qv, Qts, Qtp, Ql, Qrv]` (the field order of [`Outputs`]) [m3/s].

@@ -128,18 +128,32 @@ fn figures_of_the_characteristic_match_the_independent_solver() {
     }
 }
 
-/// The static steady state (no friction: what the regularised model rests in)
-/// at 30 L/min equals the end of a long simulation with constant inputs.
+/// A long simulation with constant inputs from rest at 30 L/min comes to rest
+/// inside the friction band, held: between the engine's falling and rising steady
+/// states, and at the independent solver's steady state for the friction force the
+/// run ends with, `Fc z / delta` (`statics::solve` with the sign `z / delta`).
 #[test]
-fn static_steady_state_equals_the_end_of_a_long_simulation() {
+fn a_long_simulation_rests_at_the_steady_state_its_friction_holds() {
     let p = params();
     let q = 30.0 * LPM;
-    let x = equilibrium::first(&p, q, Branch::Static).expect("steady state");
     let u = equilibrium::inputs(q);
     let mut sim = ValveSim::new(p, u, 0.0, 1e-9).expect("sim");
     sim.advance_to(3.0).expect("long run");
     let end = sim.state();
-    println!("steady {x:?}\nlong run {end:?}");
+    let held = end[idx::Z] / p.values().delta;
+    let s = statics::solve(p.values(), q, held);
+    let x = [s.P, s.P1, s.P2, s.x, 0.0, s.y];
+    println!("z / delta {held}: held steady {s:?}\nlong run {end:?}");
+    assert!(held.abs() < 1.0, "held inside the band: z / delta = {held}");
+    let rising = equilibrium::first(&p, q, Branch::Rising).expect("rising");
+    let falling = equilibrium::first(&p, q, Branch::Falling).expect("falling");
+    assert!(
+        falling[idx::P] < end[idx::P] && end[idx::P] < rising[idx::P],
+        "{} < {} < {}",
+        falling[idx::P],
+        end[idx::P],
+        rising[idx::P]
+    );
     for i in [idx::P, idx::P1, idx::P2] {
         assert!(
             (x[i] - end[i]).abs() < 5.0,

@@ -103,13 +103,16 @@ fn s3_figures_match_a_radau5_solution() {
     compare(t, &r);
 }
 
-/// After the loading transient the valve rests in the steady state at 30 L/min:
-/// the pressures, the lifts and the pilot flow of S1 at 0.55 s are the
-/// independent solver's (no friction: the regularised friction vanishes at rest).
+/// After the loading transient the valve rests in a steady state at 30 L/min, held
+/// by the friction: the pressures, the lifts and the pilot flow of S1 at 0.55 s are
+/// the independent solver's with the friction force S1 rests with, `Fc z / delta`
+/// (the sign `z / delta` of `statics::solve`).
 #[test]
 fn s1_steady_state_and_pilot_flow_match_the_independent_solver() {
     let t = sheet().s1.as_ref().expect("S1 runs");
-    let r = statics::solve(params().values(), 30.0 * LPM, 0.0);
+    let held = t.x_steady[idx::Z] / params().values().delta;
+    assert!(held.abs() <= 1.0, "z / delta = {held}");
+    let r = statics::solve(params().values(), 30.0 * LPM, held);
     let x = &t.x_steady;
     println!(
         "S1 at 0.55 s: {x:?}, pilot flow {:.5} L/min\nindependent: {r:?}",

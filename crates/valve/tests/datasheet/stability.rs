@@ -19,6 +19,11 @@ fn steady(v: &ParamValues, q: f64) -> State {
     State::from([s.P, s.P1, s.P2, s.x, 0.0, s.y, 0.0, 0.0])
 }
 
+/// The displacement of a ringing test along its mode, of the state's scale [1]: small
+/// enough that the presliding friction stays linear (the mode moves `z` with `x`, and
+/// `|vx| z / delta` is of the order of the amplitude over `delta` against `vx`).
+const RINGING_REL: f64 = 1e-5;
+
 fn grid_point(pts: &[StabilityPoint], setting: f64, q: f64) -> &StabilityPoint {
     pts.iter()
         .find(|s| (s.setting - setting).abs() < 1.0 && (s.Qp - q).abs() < 1e-9)
@@ -139,7 +144,7 @@ fn least_damped_point_of_the_candidate_matches_its_ringing() {
     } else {
         candidate()
     };
-    let l = check_ringing(&v, worst.setting, worst.Qp, 1e-4).expect("measurable");
+    let l = check_ringing(&v, worst.setting, worst.Qp, RINGING_REL).expect("measurable");
     println!("  engine at the rising and falling states: {m:?}");
     assert!(
         (m.zeta - l.zeta).abs() < 0.005,
@@ -183,7 +188,7 @@ fn eigenvalues_match_the_ringing_of_the_candidate() {
     );
     let measured = points
         .iter()
-        .filter(|(v, s, q)| check_ringing(v, *s, *q, 1e-4).is_some())
+        .filter(|(v, s, q)| check_ringing(v, *s, *q, RINGING_REL).is_some())
         .count();
     assert!(
         measured >= 7,
@@ -254,7 +259,9 @@ fn limit_cycle_amplitude_matches_a_run_from_another_start() {
 
 /// The engine's nonlinear check is what its definition says: the pressures
 /// raised by 1 % from the steady state, 0.2 s, the largest |y - y_eq| in the first
-/// and in the last 20 ms; measured here on a 2 us grid.
+/// 20 ms and the largest |y - y_end| in the last (`y_end` where the run ends: the
+/// friction may hold the piston at a neighbouring equilibrium); measured here on a
+/// 2 us grid.
 #[test]
 fn nonlinear_check_is_a_1_percent_perturbation_over_0_2_s() {
     for (v0, setting, q) in [
@@ -273,19 +280,22 @@ fn nonlinear_check_is_a_1_percent_perturbation_over_0_2_s() {
             x0[i] *= 1.01;
         }
         let mut sim = ValveSim::with_state(p, equilibrium::inputs(q), 0.0, x0, 1e-6).expect("sim");
-        let (mut a0, mut a1) = (0.0_f64, 0.0_f64);
+        let mut a0 = 0.0_f64;
+        let mut last: Vec<f64> = Vec::new();
         let dt: f64 = 2e-6;
         for k in 1..=(0.2 / dt).round() as usize {
             let t = k as f64 * dt;
             sim.advance_to(t).expect("run");
-            let d = (sim.state()[idx::Y] - x[idx::Y]).abs();
+            let y = sim.state()[idx::Y];
             if t <= 0.02 {
-                a0 = a0.max(d);
+                a0 = a0.max((y - x[idx::Y]).abs());
             }
             if t >= 0.18 {
-                a1 = a1.max(d);
+                last.push(y);
             }
         }
+        let y_end = sim.state()[idx::Y];
+        let a1 = last.iter().map(|y| (y - y_end).abs()).fold(0.0, f64::max);
         println!(
             "{} bar, {} L/min: engine {:.4e} -> {:.4e} m, here {a0:.4e} -> {a1:.4e} m",
             setting / BAR,

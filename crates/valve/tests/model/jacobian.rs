@@ -50,12 +50,23 @@ fn states_of(p: &Params) -> Vec<(&'static str, State, Inputs)> {
         ),
         (
             "open",
-            State::from([1.1457e7, 1.1146e7, 1.0422e7, 1.365e-4, 0.0, 2.86e-5, 0.0, p.delta]),
+            State::from([
+                1.1457e7, 1.1146e7, 1.0422e7, 1.365e-4, 0.0, 2.86e-5, 0.0, p.delta,
+            ]),
             u0,
         ),
         (
             "mid-stroke",
-            State::from([1.2e7, 1.1e7, 1.0e7, 0.5 * p.xmax, 0.01, 0.5 * p.ymax, -0.02, 0.7 * p.delta]),
+            State::from([
+                1.2e7,
+                1.1e7,
+                1.0e7,
+                0.5 * p.xmax,
+                0.01,
+                0.5 * p.ymax,
+                -0.02,
+                0.7 * p.delta,
+            ]),
             u,
         ),
         (

@@ -2,8 +2,7 @@
 
 use valve::model::steady::{scaled_residual, STEADY_TOL};
 use valve::model::{
-    derivatives, idx, outputs, rest_state, steady_init, Inputs, Params, State, FIRST_SET,
-    N_STATES,
+    derivatives, idx, outputs, rest_state, steady_init, Inputs, Params, State, FIRST_SET, N_STATES,
 };
 
 /// The steady state of the defaults at the S1 pump flow with the DCV area `av`.
@@ -196,7 +195,9 @@ fn scaled_residual_is_the_max_of_the_weighted_derivatives() {
             p.my / (p.aP0() * 1e7),
             1.0 / p.delta,
         ];
-        let want = (0..N_STATES).map(|i| (w[i] * f[i]).abs()).fold(0.0, f64::max);
+        let want = (0..N_STATES)
+            .map(|i| (w[i] * f[i]).abs())
+            .fold(0.0, f64::max);
         let got = scaled_residual(&p, &u, &x);
         assert!(want > 1e-3, "a state far from equilibrium: {want}");
         assert!((got / want - 1.0).abs() < 1e-12, "{got} vs {want}");

@@ -92,7 +92,11 @@ fn ff_sliding_is_coulomb() {
                     let d: f64 = dz(&p, v, z);
                     assert_eq!(d, 0.0, "{set}, vx {v}: dz/dt at the bound");
                     let f: f64 = Ff(&p, P1, z, d);
-                    assert!(doc::close(f, s * fc, fc, 1e-15), "{set}, vx {v}: {f} vs {}", s * fc);
+                    assert!(
+                        doc::close(f, s * fc, fc, 1e-15),
+                        "{set}, vx {v}: {f} vs {}",
+                        s * fc
+                    );
                     for zr in [-0.99, -0.5, 0.0, 0.5, 0.99] {
                         let d: f64 = dz(&p, v, zr * s * p.delta);
                         assert!(d * s > 0.0, "{set}, vx {v}, z {zr}: towards the bound");
@@ -197,7 +201,9 @@ fn a_resting_piston_is_held_below_fc_and_slides_above() {
             if k == n - (0.01 / h) as usize {
                 x_half = s[0];
             }
-            let add = |a: [f64; 3], b: [f64; 3], c: f64| [a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]];
+            let add = |a: [f64; 3], b: [f64; 3], c: f64| {
+                [a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]]
+            };
             let t = k as f64 * h;
             let k1 = f(t, s);
             let k2 = f(t + h / 2.0, add(s, k1, h / 2.0));
@@ -218,7 +224,11 @@ fn a_resting_piston_is_held_below_fc_and_slides_above() {
             "F = {fr} Fc: z = {} vs the held {held}",
             s[2]
         );
-        assert!(s[1].abs() < 1e-9, "F = {fr} Fc: still moving at {} m/s", s[1]);
+        assert!(
+            s[1].abs() < 1e-9,
+            "F = {fr} Fc: still moving at {} m/s",
+            s[1]
+        );
         let quasi_static = fr.signum() * p.delta * (1.0 / (1.0 - fr.abs())).ln();
         assert!(
             (s[0] / quasi_static - 1.0).abs() < 0.05 && x_max < 1.05 * quasi_static.abs(),

@@ -74,7 +74,16 @@ fn check_stops(main: bool) {
         let (mut pushed, mut released) = (0, 0);
         for (side, q0, dir) in [("seat", 0.0, -1.0), ("stroke", hi, 1.0)] {
             for (q, v) in contacts(q0, dir) {
-                let mut s = [1.2e7, 1.1e7, 1.05e7, 0.5 * p.xmax, 0.0, 0.5 * p.ymax, 0.0, 0.3 * p.delta];
+                let mut s = [
+                    1.2e7,
+                    1.1e7,
+                    1.05e7,
+                    0.5 * p.xmax,
+                    0.0,
+                    0.5 * p.ymax,
+                    0.0,
+                    0.3 * p.delta,
+                ];
                 let (iq, iv) = if main { (3, 4) } else { (5, 6) };
                 s[iq] = q;
                 s[iv] = v;

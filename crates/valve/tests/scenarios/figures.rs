@@ -176,7 +176,16 @@ fn stops_hold_the_seated_parts_within_one_micrometre() {
     }
 }
 
-/// The steady-init solution equals the end of a long run with constant inputs.
+/// The steady-init solution equals the end of a long run that reaches the inputs
+/// on the rising branch (docs/model.md section 8): from rest at half the pump flow
+/// (1 s to settle), the flow ramped up to the inputs' over 20 s (the piston opens,
+/// sliding: `z` at `+delta`), then held for 1 s. What the ramp's rate leaves (the
+/// piston backs off by 0.4 % of `delta` as it stops: 1e-3 bar, 2 nm; it shrinks
+/// as `1 / T`: 0.02 bar for a 1 s ramp) is the tolerance: 300 Pa, 5 nm. (From rest at the full flow the
+/// run overshoots and comes to rest inside the friction band, below the rising
+/// equilibrium: the friction holds a band of equilibria.) With the DCV open the
+/// valve stays seated: the same pressures, the piston's seat penetration within the
+/// friction's band `2 Fc / kc` (14 nm) of the rising state's.
 #[test]
 fn steady_init_equals_the_end_of_a_long_run() {
     let p = Params::default();
@@ -185,28 +194,51 @@ fn steady_init_equals_the_end_of_a_long_run() {
             av,
             ..Inputs::default()
         };
-        let mut long = ValveSim::new(p, u, 0.0, 1e-8).expect("sim");
-        long.advance_to(2.0).expect("long run");
+        let half = Inputs {
+            Qp: 0.5 * u.Qp,
+            ..u
+        };
+        let mut long = ValveSim::new(p, half, 0.0, 1e-8).expect("sim");
+        long.advance_to(1.0).expect("settling");
+        long.set_input_slopes(Inputs {
+            av: 0.0,
+            Qp: 0.5 * u.Qp / 20.0,
+            Pt: 0.0,
+        });
+        long.advance_to(21.0).expect("ramp");
+        long.set_inputs(u);
+        long.advance_to(22.0).expect("held");
         let steady =
             model::steady_init(&p, &u, &model::rest_state(&u)).expect("steady state found");
         let end = long.state();
         println!("av = {av:e}: steady {steady:?}\n long end {end:?}");
         assert!(
-            (steady[idx::P] - end[idx::P]).abs() < 1.0,
+            (steady[idx::P] - end[idx::P]).abs() < 300.0,
             "P: {} vs {}",
             steady[idx::P],
             end[idx::P]
         );
-        assert!((steady[idx::P1] - end[idx::P1]).abs() < 1.0, "P1");
-        assert!((steady[idx::P2] - end[idx::P2]).abs() < 1.0, "P2");
+        assert!((steady[idx::P1] - end[idx::P1]).abs() < 300.0, "P1");
+        assert!((steady[idx::P2] - end[idx::P2]).abs() < 300.0, "P2");
+        // seated, the piston rests anywhere the friction holds it on its seat spring:
+        // within 2 Fc / kc of the rising state's penetration
+        let fc = p.Fpr + p.fc * steady[idx::P1];
+        let band = if av > 0.0 { 2.0 * fc / p.kc } else { 0.0 };
         assert!(
-            (steady[idx::X] - end[idx::X]).abs() < 1e-10,
+            (steady[idx::X] - end[idx::X]).abs() < 5e-9 + band,
             "x: {} vs {}",
             steady[idx::X],
             end[idx::X]
         );
+        if av == 0.0 {
+            assert!(
+                (end[idx::Z] / p.delta - 1.0).abs() < 0.01,
+                "z: {} on the rising branch",
+                end[idx::Z]
+            );
+        }
         assert!(
-            (steady[idx::Y] - end[idx::Y]).abs() < 1e-10,
+            (steady[idx::Y] - end[idx::Y]).abs() < 5e-9,
             "y: {} vs {}",
             steady[idx::Y],
             end[idx::Y]
