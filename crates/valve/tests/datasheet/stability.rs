@@ -21,8 +21,11 @@ fn steady(v: &ParamValues, q: f64) -> State {
 
 /// The displacement of a ringing test along its mode, of the state's scale [1]: small
 /// enough that the presliding friction stays linear (the mode moves `z` with `x`, and
-/// `|vx| z / delta` is of the order of the amplitude over `delta` against `vx`).
-const RINGING_REL: f64 = 1e-5;
+/// `|vx| z / delta` is of the order of the amplitude over `delta` against `vx`: at
+/// 1e-4 the ringing at 100 bar, 30 L/min was 1.9 % off the eigenvalue's frequency),
+/// large enough to stand above the integrator's noise (at 1e-6 the 5 cycles of that
+/// ringing gave the frequency to 0.3 %).
+const RINGING_REL: f64 = 3e-6;
 
 fn grid_point(pts: &[StabilityPoint], setting: f64, q: f64) -> &StabilityPoint {
     pts.iter()
