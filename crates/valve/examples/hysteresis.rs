@@ -2,7 +2,9 @@
 //! figure, at the data sheet's settings and ramp durations: `cargo run --release -p
 //! valve --example hysteresis [T ...]` (default 2 20 200 s); each line the setting,
 //! `T`, the measured and static figures, their relative difference, the steps taken
-//! and the wall time of the ramp.
+//! and the wall time of the ramp. The settings are set pressures `p_set`, or with
+//! `SETTING=screw` the data sheet's `ky yo / aP0`; `PV_<name>=value` overrides a
+//! parameter (e.g. `PV_fc=0`: no friction).
 
 use std::time::Instant;
 use valve::datasheet::{hysteresis, set_pressure};
@@ -26,7 +28,15 @@ fn main() {
                     .expect("a parameter");
             }
         }
-        let v = set_pressure::at(&v, setting * 1e5).expect("yo solved");
+        // the data sheet's settings `ky yo / aP0` with SETTING=screw, else p_set
+        let v = if std::env::var("SETTING").is_ok_and(|s| s == "screw") {
+            ParamValues {
+                yo: valve::datasheet::equilibrium::yo_for_setting(&v, setting * 1e5),
+                ..v
+            }
+        } else {
+            set_pressure::at(&v, setting * 1e5).expect("yo solved")
+        };
         let p = Params::new(v).expect("valid parameters");
         for &t in &ts {
             let start = Instant::now();

@@ -155,8 +155,10 @@ fn circuit_jacobian_matches_finite_differences() {
     }
 }
 
-/// Steady state of C1 at 0.9 s: the valve relieves the flow the hose delivers, at the
-/// pressure of the valve alone (docs/model.md's equilibrium for `Qp = Q`).
+/// Steady state of C1 at 0.9 s: the valve relieves the flow the hose delivers, at a
+/// pressure of the valve alone for `Qp = Q`: inside its friction band (docs/model.md
+/// sections 6 and 10: the presliding friction holds every state between the falling
+/// and the rising equilibrium), with `z` inside `[-delta, delta]`.
 #[test]
 fn steady_pressure_is_the_valve_alone_relief_pressure_at_that_flow() {
     let f = circuit_figures(&mono().samples);
@@ -168,16 +170,30 @@ fn steady_pressure_is_the_valve_alone_relief_pressure_at_that_flow() {
         Pt: 0.0,
     };
     let guess = model::State::from_fn(|i, _| s.y[i]);
-    let x = model::steady_init(&v, &u, &guess).expect("valve equilibrium");
-    let dP = (f.P - x[idx::P]).abs();
+    let rising = model::steady_init(&v, &u, &guess).expect("valve equilibrium");
+    let falling = valve::datasheet::equilibrium::solve(
+        &v,
+        f.Q,
+        valve::datasheet::Branch::Falling,
+        &rising,
+    )
+    .expect("falling equilibrium");
     println!(
-        "C1 P(0.9) = {:.4} bar, valve alone at Q = {:.4} L/min: {:.4} bar",
+        "C1 P(0.9) = {:.4} bar, z = {:.3} delta; valve alone at Q = {:.4} L/min: {:.4} (falling) to {:.4} bar (rising)",
         f.P / 1e5,
+        s.y[idx::Z] / v.delta,
         f.Q * 6e4,
-        x[idx::P] / 1e5
+        falling[idx::P] / 1e5,
+        rising[idx::P] / 1e5
     );
-    // settled to 2 %, drifting slowly with the main piston's friction: compare at 0.05 %
-    assert!(dP < 5e-4 * x[idx::P], "dP = {dP} Pa");
+    // settled to 2 %, drifting slowly: inside the band with a margin of 0.05 %
+    let margin = 5e-4 * rising[idx::P];
+    assert!(
+        falling[idx::P] - margin < f.P && f.P < rising[idx::P] + margin,
+        "P = {} Pa outside the friction band",
+        f.P
+    );
+    assert!(s.y[idx::Z].abs() <= v.delta * (1.0 + 1e-9), "z = {}", s.y[idx::Z]);
     // the hose drop at that flow is Rh Q
     let pv = PumpParams::default();
     let drop = f.Ph - f.P;
