@@ -366,7 +366,7 @@ fn figures_table(sheet: &Sheet) -> Result<String, String> {
         let _ = write!(h, "<th>{s:.0} bar</th>");
     }
     h.push_str("</tr>\n");
-    let per_setting: [(&str, &str, usize); 8] = [
+    let per_setting: [(&str, &str, usize); 10] = [
         ("P_at_min_flow", "pressure at 1 L/min (cracking)", 1),
         ("P_at_rated_flow", "pressure at rated flow", 1),
         (
@@ -375,6 +375,16 @@ fn figures_table(sheet: &Sheet) -> Result<String, String> {
             1,
         ),
         ("hysteresis_max", "largest hysteresis rising/falling", 2),
+        (
+            "static_hysteresis_at_60lpm",
+            "hysteresis at 60 L/min, static (rising minus falling steady state)",
+            3,
+        ),
+        (
+            "ramp_hysteresis_at_60lpm",
+            "hysteresis at 60 L/min of a flow ramp 5 &rarr; 120 &rarr; 5 L/min, 20 s each way",
+            3,
+        ),
         ("main_stage_opening_flow", "main stage opens at flow", 1),
         ("main_lift_at_rated_flow", "main lift at rated flow", 2),
         ("pilot_lift_at_rated_flow", "pilot lift at rated flow", 3),
