@@ -1,8 +1,9 @@
 //! The integrator's step limit (500,000 step attempts per fmi2DoStep, the
 //! default of `rodas::solver::SolverOptions`) reached for real through the
-//! cdylib: a chattering pilot (cy = 10 N s/m, DCV shut: about 40,000 step
-//! attempts per second of simulated time, `scenarios s1 --set cy=10`) asked
-//! for one 30 s communication step. The step must end with fmi2Discard, a
+//! cdylib: a chattering pilot (cy = 5 N s/m, the precompression set by the
+//! screw at its default, DCV shut: about 54,000 step attempts per second of
+//! simulated time; at cy = 10 N s/m the valve with the presliding friction is
+//! stable) asked for one 30 s communication step. The step must end with fmi2Discard, a
 //! message naming the limit, fmi2LastSuccessfulTime where the integrator
 //! stopped, and the instance at that last accepted step: the library run of
 //! the same valve stops at the same time in the same state, bit for bit,
@@ -10,10 +11,10 @@
 use crate::support::*;
 use fmi2_layer::types::*;
 use valve::fmu::md;
-use valve::model::{Inputs, Params};
+use valve::model::{Inputs, Params, N_OUTPUT_STATES};
 use valve::simulator::ValveSim;
 
-const CY: f64 = 10.0;
+const CY: f64 = 5.0;
 const H: f64 = 30.0;
 const LIMIT: u64 = 500_000;
 
@@ -46,6 +47,8 @@ fn the_step_limit_ends_a_step_with_discard_at_the_last_accepted_step() {
         assert_eq!((api.fmi2SetDebugLogging)(c, fmi2True, 1, &cat), OK);
         assert_eq!((api.fmi2SetupExperiment)(c, 1, 1e-6, 0.0, 0, 0.0), OK);
         assert_eq!((api.fmi2SetReal)(c, &md::VR_cy, 1, &CY), OK);
+        // the set pressure's solve refuses the unstable steady state: the screw sets yo
+        assert_eq!((api.fmi2SetBoolean)(c, &md::VR_set_by_screw, 1, &fmi2True), OK);
         assert_eq!((api.fmi2SetReal)(c, vr_u.as_ptr(), 3, u.as_ptr()), OK);
         assert_eq!((api.fmi2EnterInitializationMode)(c), OK);
         assert_eq!((api.fmi2ExitInitializationMode)(c), OK);
@@ -99,6 +102,7 @@ fn the_step_limit_ends_a_step_with_discard_at_the_last_accepted_step() {
     let lib: Vec<f64> = sim
         .state()
         .iter()
+        .take(N_OUTPUT_STATES)
         .copied()
         .chain(sim.outputs().to_array())
         .collect();

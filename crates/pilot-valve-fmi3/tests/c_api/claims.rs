@@ -1,7 +1,7 @@
 //! The FMI 2.0 edition's guarantees on the FMI 3.0 binary, where the README
 //! says they hold for both:
 //! - the integrator's step limit (500,000 attempts per call) reached for real
-//!   (a chattering pilot, cy = 10 N s/m, DCV shut, one 30 s step): fmi3Discard
+//!   (a chattering pilot, cy = 5 N s/m set by the screw, DCV shut, one 30 s step): fmi3Discard
 //!   with a message naming the limit, and the FMI 3.0 rule that a discarded
 //!   step leaves the FMU where the step started (lastSuccessfulTime = t, every
 //!   variable bit for bit as before the call), after which a normal step runs;
@@ -37,7 +37,13 @@ fn the_step_limit_discards_and_rolls_back_to_the_step_start() {
     let c = instantiate_cs(&host, "limit", None);
     assert!(!c.is_null(), "{:?}", host.take());
     enter_init(c, 1e-6, None);
-    assert_eq!(set(c, md::VR_cy, 10.0), OK);
+    assert_eq!(set(c, md::VR_cy, 5.0), OK);
+    // the set pressure's solve refuses the unstable steady state: the screw sets yo
+    let on = fmi3True;
+    assert_eq!(
+        unsafe { (api().fmi3SetBoolean)(c, &md::VR_set_by_screw, 1, &on, 1) },
+        OK
+    );
     assert_eq!(set_all(c, &INPUTS, &[0.0, 5e-4, 0.0]), OK);
     exit_init(c);
     assert_eq!(step(c, 0.0, 1e-3).0, OK);

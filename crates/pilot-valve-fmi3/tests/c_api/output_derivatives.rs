@@ -18,7 +18,12 @@ fn first_derivatives_of_the_outputs_match_the_trajectory() {
     // A transient: the DCV half as open (a jump), 1 ms on.
     assert_eq!(set(c, md::VR_av, 5e-6), OK);
     assert_eq!(step(c, 0.06, 1e-3).0, OK);
-    let outs: Vec<u32> = STATES.iter().chain(&FLOWS).copied().collect();
+    // the states that are outputs (z is a local), then the flows
+    let outs: Vec<u32> = STATES[..valve::model::N_OUTPUT_STATES]
+        .iter()
+        .chain(&FLOWS)
+        .copied()
+        .collect();
     let dt = 1e-6;
     let t0 = get(c, VR_TIME);
     let ym = get_all(c, &outs);
