@@ -91,11 +91,11 @@ fn compare_with_radau5(params: Params, rtol: f64) {
     };
     let ours = scenario::simulate(&params, scenario::s1_inputs, &spec).expect("S1 runs");
     assert_eq!(ours.samples.len(), 1501);
-    let mut worst = [0.0f64; 7];
-    let mut worst_t = [0.0f64; 7];
+    let mut worst = [0.0f64; N_STATES];
+    let mut worst_t = [0.0f64; N_STATES];
     for ((t, yr), s) in reference.iter().zip(&ours.samples) {
         assert!((t - s.t).abs() < 1e-9, "grids differ: {t} vs {}", s.t);
-        for i in 0..7 {
+        for i in 0..N_STATES {
             let d = (yr[i] - s.x[i]).abs();
             if d > worst[i] {
                 worst[i] = d;
@@ -104,7 +104,7 @@ fn compare_with_radau5(params: Params, rtol: f64) {
         }
     }
     println!(
-        "max |dP| {:.3e} bar at {:.3} s, |dP1| {:.3e} bar, |dP2| {:.3e} bar, |dx| {:.3e} um, |dy| {:.3e} um, |dvx| {:.3e} mm/s, |dvy| {:.3e} mm/s",
+        "max |dP| {:.3e} bar at {:.3} s, |dP1| {:.3e} bar, |dP2| {:.3e} bar, |dx| {:.3e} um, |dy| {:.3e} um, |dvx| {:.3e} mm/s, |dvy| {:.3e} mm/s, |dz| {:.3e} nm",
         worst[idx::P] * 1e-5,
         worst_t[idx::P],
         worst[idx::P1] * 1e-5,
@@ -112,7 +112,8 @@ fn compare_with_radau5(params: Params, rtol: f64) {
         worst[idx::X] * 1e6,
         worst[idx::Y] * 1e6,
         worst[idx::VX] * 1e3,
-        worst[idx::VY] * 1e3
+        worst[idx::VY] * 1e3,
+        worst[idx::Z] * 1e9
     );
     for (i, name) in [(idx::P, "P"), (idx::P1, "P1"), (idx::P2, "P2")] {
         assert!(
@@ -130,4 +131,11 @@ fn compare_with_radau5(params: Params, rtol: f64) {
             worst_t[i]
         );
     }
+    // the presliding displacement to 0.5 % of delta (measured: 0.01 nm, 0.05 nm)
+    assert!(
+        worst[idx::Z] <= 5e-3 * params.values().delta,
+        "max |dz| = {} nm at t = {} s",
+        worst[idx::Z] * 1e9,
+        worst_t[idx::Z]
+    );
 }
