@@ -48,7 +48,10 @@ fn the_step_limit_ends_a_step_with_discard_at_the_last_accepted_step() {
         assert_eq!((api.fmi2SetupExperiment)(c, 1, 1e-6, 0.0, 0, 0.0), OK);
         assert_eq!((api.fmi2SetReal)(c, &md::VR_cy, 1, &CY), OK);
         // the set pressure's solve refuses the unstable steady state: the screw sets yo
-        assert_eq!((api.fmi2SetBoolean)(c, &md::VR_set_by_screw, 1, &fmi2True), OK);
+        assert_eq!(
+            (api.fmi2SetBoolean)(c, &md::VR_set_by_screw, 1, &fmi2True),
+            OK
+        );
         assert_eq!((api.fmi2SetReal)(c, vr_u.as_ptr(), 3, u.as_ptr()), OK);
         assert_eq!((api.fmi2EnterInitializationMode)(c), OK);
         assert_eq!((api.fmi2ExitInitializationMode)(c), OK);

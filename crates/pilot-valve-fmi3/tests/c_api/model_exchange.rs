@@ -111,7 +111,16 @@ fn derivatives_match_the_co_simulation_trajectory() {
             (api().fmi3GetContinuousStateDerivatives)(c, dx.as_mut_ptr(), NX),
             OK
         );
-        let scale = [1e7 / 1e-3, 1e7 / 1e-3, 1e7 / 1e-3, 0.1, 10.0, 0.1, 10.0, 0.1];
+        let scale = [
+            1e7 / 1e-3,
+            1e7 / 1e-3,
+            1e7 / 1e-3,
+            0.1,
+            10.0,
+            0.1,
+            10.0,
+            0.1,
+        ];
         for i in 0..NX {
             let fd = (xp[i] - xm[i]) / (2.0 * dt);
             assert!(

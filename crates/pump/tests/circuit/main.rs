@@ -171,13 +171,9 @@ fn steady_pressure_is_the_valve_alone_relief_pressure_at_that_flow() {
     };
     let guess = model::State::from_fn(|i, _| s.y[i]);
     let rising = model::steady_init(&v, &u, &guess).expect("valve equilibrium");
-    let falling = valve::datasheet::equilibrium::solve(
-        &v,
-        f.Q,
-        valve::datasheet::Branch::Falling,
-        &rising,
-    )
-    .expect("falling equilibrium");
+    let falling =
+        valve::datasheet::equilibrium::solve(&v, f.Q, valve::datasheet::Branch::Falling, &rising)
+            .expect("falling equilibrium");
     println!(
         "C1 P(0.9) = {:.4} bar, z = {:.3} delta; valve alone at Q = {:.4} L/min: {:.4} (falling) to {:.4} bar (rising)",
         f.P / 1e5,
@@ -193,7 +189,11 @@ fn steady_pressure_is_the_valve_alone_relief_pressure_at_that_flow() {
         "P = {} Pa outside the friction band",
         f.P
     );
-    assert!(s.y[idx::Z].abs() <= v.delta * (1.0 + 1e-9), "z = {}", s.y[idx::Z]);
+    assert!(
+        s.y[idx::Z].abs() <= v.delta * (1.0 + 1e-9),
+        "z = {}",
+        s.y[idx::Z]
+    );
     // the hose drop at that flow is Rh Q
     let pv = PumpParams::default();
     let drop = f.Ph - f.P;
