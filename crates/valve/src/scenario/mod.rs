@@ -192,7 +192,7 @@ fn sample(sim: &ValveSim) -> Sample {
 }
 
 /// CSV column names, all SI.
-pub const CSV_HEADER: &str = "t,P,P1,P2,x,vx,y,vy,Q1,Q2,Qv,Qts,Qtp,Ql,Qrv,av,Qp,Pt";
+pub const CSV_HEADER: &str = "t,P,P1,P2,x,vx,y,vy,z,Q1,Q2,Qv,Qts,Qtp,Ql,Qrv,av,Qp,Pt";
 
 /// Write a trajectory as CSV (SI units, header [`CSV_HEADER`]).
 pub fn write_csv(traj: &Trajectory, mut w: impl Write) -> std::io::Result<()> {

@@ -51,3 +51,18 @@ fn an_input_error_names_the_input_its_rule_and_its_unit() {
         Some("invalid input Qp = NaN")
     );
 }
+
+/// The scenario CSV (`scenarios s1 --csv`) has a column per state, flow and input, in
+/// the order its rows are written: a state added to the model is a column too.
+#[test]
+fn scenario_csv_header_names_every_state_flow_and_input() {
+    let want: Vec<&str> = std::iter::once("t")
+        .chain(valve::model::STATE_NAMES)
+        .chain(FLOW_NAMES)
+        .chain(["av", "Qp", "Pt"])
+        .collect();
+    assert_eq!(
+        valve::scenario::CSV_HEADER.split(',').collect::<Vec<_>>(),
+        want
+    );
+}
