@@ -269,8 +269,7 @@ pub fn simulate_circuit(
 }
 
 /// CSV columns (SI): the 10 states, `dP/dt` [Pa/s], `dQ/dt` [m3/s2], then the flows.
-pub const CIRCUIT_CSV_HEADER: &str =
-    "t,P,P1,P2,x,vx,y,vy,z,Ph,Q,dPdt,dQdt,Qpump,Qv,Qrv,av,n_eff";
+pub const CIRCUIT_CSV_HEADER: &str = "t,P,P1,P2,x,vx,y,vy,z,Ph,Q,dPdt,dQdt,Qpump,Qv,Qrv,av,n_eff";
 
 /// Write a trajectory as CSV (header [`CIRCUIT_CSV_HEADER`]).
 pub fn write_circuit_csv(
