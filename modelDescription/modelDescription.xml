@@ -10,8 +10,10 @@
   Value references (each type has its own space in FMI 2.0; here they are unique anyway):
     Real   0-99    outputs: 0-6 the states P P1 P2 x vx y vy, 10-16 the flows
     Real 100-199   inputs av Qp Pt
-    Real 200-299   parameters, in docs/model.md section 8 table order (200 rho ... 238 zc)
-    Real 300-399   reserved for the state derivatives der(P) ... der(vy) (Model Exchange)
+    Real 200-299   parameters, in docs/model.md section 8 table order (200 rho ... 238 zc),
+                   then those appended later (239 p_set ... 242 s1)
+    Real 300-399   locals: the state derivatives der(P) ... der(vy) 300-306, der(z) 307
+                   (Model Exchange); 310 the state z (no output)
     Boolean 400-   steady_init
   ScalarVariable indices (ModelStructure) are positions in ModelVariables: new variables
   are appended at the end so that existing indices never change.
@@ -19,8 +21,8 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="pilot_valve"
-  guid="{8604eac7-6e83-4076-9fcb-73ba1ed2b4f6}"
-  description="Two-stage pilot operated relief valve (O. Gad, ASME JDSMC 135(1) 011011, 2013): main piston, conical pilot poppet, two damping orifices and a DCV bypass; 7 states, stiff, integrated by an internal Rodas4 solver"
+  guid="{25b38e09-e5ac-4af0-9500-19eba650f00d}"
+  description="Two-stage pilot operated relief valve (O. Gad, ASME JDSMC 135(1) 011011, 2013): main piston, conical pilot poppet, two damping orifices and a DCV bypass; 8 states, stiff, integrated by an internal Rodas4 solver"
   author="pilot_valve developers"
   version="0.1.0"
   copyright="pilot_valve developers, MIT OR Apache-2.0"
@@ -345,9 +347,9 @@
       <Real declaredType="Force" unit="N" start="0" min="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="vs" valueReference="216" causality="parameter" variability="fixed" initial="exact"
-      description="Friction regularisation velocity, Ff = Fc tanh(vx / vs), (14); must be > 0">
-      <Real declaredType="Velocity" unit="m/s" start="1e-4" min="0"/>
+    <ScalarVariable name="delta" valueReference="216" causality="parameter" variability="fixed" initial="exact"
+      description="Presliding displacement of the piston friction, dz/dt = vx - abs(vx) z / delta, Ff = Fc z / delta + s1 dz/dt, (14); must be > 0">
+      <Real declaredType="Length" unit="m" displayUnit="mm" start="1e-7" min="0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="d1" valueReference="217" causality="parameter" variability="fixed" initial="exact"
@@ -462,11 +464,12 @@
 
     <!-- index 57 -->
     <ScalarVariable name="steady_init" valueReference="400" causality="parameter" variability="fixed" initial="exact"
-      description="Start at the equilibrium for the inputs at the start time (all derivatives zero) instead of the rest state P = P1 = P2 = Pt, x = y = vx = vy = 0">
+      description="Start at the equilibrium for the inputs at the start time (all derivatives zero) instead of the rest state P = P1 = P2 = Pt, x = y = vx = vy = z = 0; of the equilibria the friction holds, the one on the rising branch (z = +delta, the friction against the opening), on which p_set is defined">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- State derivatives (Model Exchange), in the order of the state vector: the continuous
-         states of ModelStructure/Derivatives are P P1 P2 x vx y vy (indices 1-7). -->
+         states of ModelStructure/Derivatives are P P1 P2 x vx y vy (indices 1-7) and z (index 70,
+         appended with der(z) at index 71). -->
     <!-- index 58 -->
     <ScalarVariable name="der(P)" valueReference="300" causality="local" variability="continuous" initial="calculated"
       description="Time derivative of the state P, continuity (1)">
@@ -524,18 +527,35 @@
       description="Set the pilot precompression directly (yo = yo_screw, p_set and Q_set ignored) instead of solving it from p_set and Q_set">
       <Boolean start="false"/>
     </ScalarVariable>
+    <!-- The presliding friction of the main piston (docs/model.md section 6, (14)): its damping
+         s1, the state z (a local variable, the last of the state vector) and der(z). -->
     <!-- index 69 -->
+    <ScalarVariable name="s1" valueReference="242" causality="parameter" variability="fixed" initial="exact"
+      description="Damping of the presliding motion of the piston friction, Ff = Fc z / delta + s1 dz/dt, (14); must be >= 0">
+      <Real declaredType="TranslationalDampingConstant" unit="N.s/m" start="2000" min="0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="z" valueReference="310" causality="local" variability="continuous" initial="calculated"
+      description="Presliding displacement of the piston friction, in [-delta, delta]: 0 at rest, +delta on the rising branch of a steady state, -delta on the falling branch, (14)">
+      <Real declaredType="Length" unit="m" displayUnit="mm" nominal="1e-7"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="der(z)" valueReference="307" causality="local" variability="continuous" initial="calculated"
+      description="Time derivative of the state z, dz/dt = vx - abs(vx) z / delta, (14)">
+      <Real unit="m/s" derivative="70"/>
+    </ScalarVariable>
+    <!-- index 72 -->
     <ScalarVariable name="realtime" valueReference="402" causality="parameter" variability="fixed" initial="exact"
       description="Co-Simulation for real time: each step integrates by fixed internal steps of at most 10 us, none rejected, so a step of a given size always costs the same bounded work (the error is then not controlled by the tolerance)">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- The lifts a user reads (docs/model.md section 4): the openings, 0 at rest. -->
-    <!-- index 70 -->
+    <!-- index 73 -->
     <ScalarVariable name="x_lift" valueReference="17" causality="output" variability="continuous" initial="calculated"
       description="Main stage opening min(max(x, 0), xmax): the lift that sets the main flow area, 0 on the seat (the state x is negative there by the seat's elastic penetration)">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 74 -->
     <ScalarVariable name="y_lift" valueReference="18" causality="output" variability="continuous" initial="calculated"
       description="Pilot opening min(max(y, 0), ymax): the lift that sets the pilot flow area, 0 on the seat (the state y is negative there by the seat's elastic penetration)">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
@@ -544,7 +564,7 @@
 
   <ModelStructure>
     <!-- Knowns of Outputs and Derivatives (FMI 2.0 section 2.2.8): the continuous states
-         (indices 1-7: P P1 P2 x vx y vy) and the inputs (15 av, 16 Qp, 17 Pt). The lists are
+         (indices 1-7: P P1 P2 x vx y vy; 70: z) and the inputs (15 av, 16 Qp, 17 Pt). The lists are
          the structural nonzeros of the exact Jacobians model::jacobian and
          model::output_jacobian (checked by the adapter's unit tests at states in every regime:
          seated, open, on the stroke stops, laminar and turbulent orifices). A state output
@@ -567,8 +587,8 @@
       <Unknown index="12" dependencies="3 6 17" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="13" dependencies="1 17" dependenciesKind="fixed fixed"/>
       <Unknown index="14" dependencies="1 3 4 6 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="4" dependenciesKind="dependent"/>
-      <Unknown index="71" dependencies="6" dependenciesKind="dependent"/>
+      <Unknown index="73" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="6" dependenciesKind="dependent"/>
     </Outputs>
     <!-- dx/dt = vx and dy/dt = vy: factor 1 (constant). -->
     <Derivatives>
@@ -576,9 +596,10 @@
       <Unknown index="59" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="60" dependencies="2 3 6 7 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="61" dependencies="5" dependenciesKind="constant"/>
-      <Unknown index="62" dependencies="1 2 4 5 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 4 5 17 70" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="63" dependencies="7" dependenciesKind="constant"/>
       <Unknown index="64" dependencies="3 6 7 17" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="5 70" dependenciesKind="dependent dependent"/>
     </Derivatives>
     <!-- The initial values of the outputs and derivatives depend on every known (the rest
          state on Pt; with steady_init on all inputs and parameters): no dependencies attribute. -->
@@ -607,6 +628,8 @@
       <Unknown index="64"/>
       <Unknown index="70"/>
       <Unknown index="71"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

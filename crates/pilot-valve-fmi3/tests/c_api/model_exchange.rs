@@ -46,7 +46,7 @@ fn the_importers_calling_sequence() {
             (api.fmi3GetNominalsOfContinuousStates)(c, nom.as_mut_ptr(), NX),
             OK
         );
-        assert_eq!(nom, [1e7, 1e7, 1e7, 1e-4, 1e-2, 1e-4, 1e-2]);
+        assert_eq!(nom, [1e7, 1e7, 1e7, 1e-4, 1e-2, 1e-4, 1e-2, 1e-7]);
         let mut dx = [f64::NAN; NX];
         assert_eq!(
             (api.fmi3GetContinuousStateDerivatives)(c, dx.as_mut_ptr(), NX),
@@ -111,7 +111,16 @@ fn derivatives_match_the_co_simulation_trajectory() {
             (api().fmi3GetContinuousStateDerivatives)(c, dx.as_mut_ptr(), NX),
             OK
         );
-        let scale = [1e7 / 1e-3, 1e7 / 1e-3, 1e7 / 1e-3, 0.1, 10.0, 0.1, 10.0];
+        let scale = [
+            1e7 / 1e-3,
+            1e7 / 1e-3,
+            1e7 / 1e-3,
+            0.1,
+            10.0,
+            0.1,
+            10.0,
+            0.1,
+        ];
         for i in 0..NX {
             let fd = (xp[i] - xm[i]) / (2.0 * dt);
             assert!(

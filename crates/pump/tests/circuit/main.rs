@@ -4,12 +4,15 @@
 
 use nalgebra::SMatrix;
 use pump::circuit::cosim::jacobi_circuit;
-use pump::circuit::monolithic::{simulate_circuit, CircuitOde, CircuitSpec, StepInputs, I_PH, I_Q};
+use pump::circuit::monolithic::{
+    simulate_circuit, CircuitOde, CircuitSpec, StepInputs, I_PH, I_Q, N,
+};
 use pump::circuit::scenario::{circuit_figures, CircuitSchedule, InputMode, T_END};
 use pump::model::{pump_derivatives, pump_jacobian, PumpInputs, PumpState};
 use pump::{PumpParams, N_1500_RPM};
 use rodas::solver::OdeSystem;
 use std::sync::OnceLock;
+use valve::model::N_STATES;
 use valve::model::{self, idx, Inputs, Params};
 
 fn mono() -> &'static pump::circuit::monolithic::CircuitTrajectory {
@@ -132,8 +135,8 @@ fn circuit_jacobian_matches_finite_differences() {
     };
     let (j, _) = ode.jacobian(0.5, &s.y);
     let nominal = pump::circuit::monolithic::CIRCUIT_NOMINAL;
-    let mut fd = SMatrix::<f64, 9, 9>::zeros();
-    for k in 0..9 {
+    let mut fd = SMatrix::<f64, N, N>::zeros();
+    for k in 0..N {
         let d = 1e-6 * nominal[k];
         let (mut yp, mut ym) = (s.y, s.y);
         yp[k] += d;
@@ -141,7 +144,7 @@ fn circuit_jacobian_matches_finite_differences() {
         fd.set_column(k, &((ode.rhs(0.5, &yp) - ode.rhs(0.5, &ym)) / (2.0 * d)));
     }
     // the coupling columns are exact copies of the subsystems' input derivatives
-    for i in 0..9 {
+    for i in 0..N {
         for k in [idx::P, I_PH, I_Q] {
             let (a, b) = (j[(i, k)], fd[(i, k)]);
             assert!(
@@ -152,8 +155,10 @@ fn circuit_jacobian_matches_finite_differences() {
     }
 }
 
-/// Steady state of C1 at 0.9 s: the valve relieves the flow the hose delivers, at the
-/// pressure of the valve alone (docs/model.md's equilibrium for `Qp = Q`).
+/// Steady state of C1 at 0.9 s: the valve relieves the flow the hose delivers, at a
+/// pressure of the valve alone for `Qp = Q`: inside its friction band (docs/model.md
+/// sections 6 and 10: the presliding friction holds every state between the falling
+/// and the rising equilibrium), with `z` inside `[-delta, delta]`.
 #[test]
 fn steady_pressure_is_the_valve_alone_relief_pressure_at_that_flow() {
     let f = circuit_figures(&mono().samples);
@@ -165,16 +170,30 @@ fn steady_pressure_is_the_valve_alone_relief_pressure_at_that_flow() {
         Pt: 0.0,
     };
     let guess = model::State::from_fn(|i, _| s.y[i]);
-    let x = model::steady_init(&v, &u, &guess).expect("valve equilibrium");
-    let dP = (f.P - x[idx::P]).abs();
+    let rising = model::steady_init(&v, &u, &guess).expect("valve equilibrium");
+    let falling =
+        valve::datasheet::equilibrium::solve(&v, f.Q, valve::datasheet::Branch::Falling, &rising)
+            .expect("falling equilibrium");
     println!(
-        "C1 P(0.9) = {:.4} bar, valve alone at Q = {:.4} L/min: {:.4} bar",
+        "C1 P(0.9) = {:.4} bar, z = {:.3} delta; valve alone at Q = {:.4} L/min: {:.4} (falling) to {:.4} bar (rising)",
         f.P / 1e5,
+        s.y[idx::Z] / v.delta,
         f.Q * 6e4,
-        x[idx::P] / 1e5
+        falling[idx::P] / 1e5,
+        rising[idx::P] / 1e5
     );
-    // settled to 2 %, drifting slowly with the main piston's friction: compare at 0.05 %
-    assert!(dP < 5e-4 * x[idx::P], "dP = {dP} Pa");
+    // settled to 2 %, drifting slowly: inside the band with a margin of 0.05 %
+    let margin = 5e-4 * rising[idx::P];
+    assert!(
+        falling[idx::P] - margin < f.P && f.P < rising[idx::P] + margin,
+        "P = {} Pa outside the friction band",
+        f.P
+    );
+    assert!(
+        s.y[idx::Z].abs() <= v.delta * (1.0 + 1e-9),
+        "z = {}",
+        s.y[idx::Z]
+    );
     // the hose drop at that flow is Rh Q
     let pv = PumpParams::default();
     let drop = f.Ph - f.P;
@@ -310,7 +329,7 @@ fn coupled_modes_are_resolved_by_the_communication_step() {
         let (j, _) = ode.jacobian(t, &s.y);
         let ev = j.complex_eigenvalues();
         let mut alone: Vec<_> = j
-            .fixed_view::<7, 7>(0, 0)
+            .fixed_view::<N_STATES, N_STATES>(0, 0)
             .into_owned()
             .complex_eigenvalues()
             .iter()

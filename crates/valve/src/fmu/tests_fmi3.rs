@@ -30,7 +30,7 @@ fn moving() -> Valve {
     v
 }
 
-fn me_at(x: &[f64; 7]) -> Valve {
+fn me_at(x: &[f64; model::N_STATES]) -> Valve {
     let mut v = Valve::new();
     v.enter_model_exchange().unwrap();
     v.enter_initialization().unwrap();
@@ -51,7 +51,7 @@ fn lcg(seed: &mut u64) -> f64 {
 /// of the directional derivative (to rounding), in both interfaces.
 #[test]
 fn adjoint_is_the_transpose_of_the_directional_derivative() {
-    let me = me_at(&[100e5, 95e5, 90e5, 1e-4, 0.01, 2e-5, 1e-3]);
+    let me = me_at(&[100e5, 95e5, 90e5, 1e-4, 0.01, 2e-5, 1e-3, 0.4e-7]);
     let cs = moving();
     let me_unknowns: Vec<u32> = STATE_VRS
         .iter()
@@ -118,13 +118,14 @@ fn output_derivatives_are_the_outputs_rate_of_change() {
     let f = model::derivatives(p, &x, &u);
     let dt = 1e-9;
     let value = |x: &model::State, i: usize| {
-        if i < 7 {
+        if i < model::N_OUTPUT_STATES {
             x[i]
         } else {
-            model::outputs(p, x, &u).to_array()[i - 7]
+            model::outputs(p, x, &u).to_array()[i - model::N_OUTPUT_STATES]
         }
     };
-    for (i, &vr) in STATE_VRS.iter().chain(&FLOW_VRS).enumerate() {
+    let output_states = &STATE_VRS[..model::N_OUTPUT_STATES];
+    for (i, &vr) in output_states.iter().chain(&FLOW_VRS).enumerate() {
         let got = v.output_derivative(vr, 1).unwrap();
         let fd = (value(&(x + f * dt), i) - value(&(x - f * dt), i)) / (2.0 * dt);
         let scale = fd.abs().max(1e-12 * (value(&x, i).abs() / dt));
@@ -279,4 +280,36 @@ fn inputs_set_by_the_hook_are_followed_inside_the_step() {
         "{pc} vs {pf} (held {ph})"
     );
     assert_eq!(coarse.time(), 0.02);
+}
+
+/// A restored FMU state must have every state finite and the presliding
+/// displacement within twice its band, `|z| <= 2 delta` (the law keeps
+/// `|z| <= delta`; an integrator step may end a little outside); both
+/// interfaces. The check is `validate_restored`, run by the layers after the
+/// bytes of fmi2DeSerializeFMUstate / fmi3DeserializeFMUState are decoded.
+#[test]
+fn a_restored_state_needs_z_within_twice_its_band() {
+    let delta = model::Params::default().values().delta;
+    let x = |z: f64| [100e5, 95e5, 90e5, 1e-4, 0.01, 2e-5, 1e-3, z];
+    for (z, ok) in [
+        (0.0, true),
+        (-delta, true),
+        (1.9 * delta, true),
+        (2.1 * delta, false),
+        (-5.0 * delta, false),
+    ] {
+        let me = me_at(&x(z));
+        let r = me.validate_restored();
+        assert_eq!(r.is_ok(), ok, "Model Exchange, z = {z}: {r:?}");
+        if let Err(e) = r {
+            assert!(e.message.contains("|z| > 2 delta"), "{}", e.message);
+        }
+    }
+    // Co-Simulation: the state of a running simulation, replaced.
+    let mut v = moving();
+    let mut s = *v.sim_mut().unwrap().state();
+    assert!(v.validate_restored().is_ok());
+    s[model::idx::Z] = 3.0 * delta;
+    v.sim_mut().unwrap().set_state(s).unwrap();
+    assert!(v.validate_restored().is_err(), "CS with z = 3 delta");
 }

@@ -128,18 +128,32 @@ fn figures_of_the_characteristic_match_the_independent_solver() {
     }
 }
 
-/// The static steady state (no friction: what the regularised model rests in)
-/// at 30 L/min equals the end of a long simulation with constant inputs.
+/// A long simulation with constant inputs from rest at 30 L/min comes to rest
+/// inside the friction band, held: between the engine's falling and rising steady
+/// states, and at the independent solver's steady state for the friction force the
+/// run ends with, `Fc z / delta` (`statics::solve` with the sign `z / delta`).
 #[test]
-fn static_steady_state_equals_the_end_of_a_long_simulation() {
+fn a_long_simulation_rests_at_the_steady_state_its_friction_holds() {
     let p = params();
     let q = 30.0 * LPM;
-    let x = equilibrium::first(&p, q, Branch::Static).expect("steady state");
     let u = equilibrium::inputs(q);
     let mut sim = ValveSim::new(p, u, 0.0, 1e-9).expect("sim");
     sim.advance_to(3.0).expect("long run");
     let end = sim.state();
-    println!("steady {x:?}\nlong run {end:?}");
+    let held = end[idx::Z] / p.values().delta;
+    let s = statics::solve(p.values(), q, held);
+    let x = [s.P, s.P1, s.P2, s.x, 0.0, s.y];
+    println!("z / delta {held}: held steady {s:?}\nlong run {end:?}");
+    assert!(held.abs() < 1.0, "held inside the band: z / delta = {held}");
+    let rising = equilibrium::first(&p, q, Branch::Rising).expect("rising");
+    let falling = equilibrium::first(&p, q, Branch::Falling).expect("falling");
+    assert!(
+        falling[idx::P] < end[idx::P] && end[idx::P] < rising[idx::P],
+        "{} < {} < {}",
+        falling[idx::P],
+        end[idx::P],
+        rising[idx::P]
+    );
     for i in [idx::P, idx::P1, idx::P2] {
         assert!(
             (x[i] - end[i]).abs() < 5.0,
@@ -158,19 +172,14 @@ fn static_steady_state_equals_the_end_of_a_long_simulation() {
     }
 }
 
-/// A slow rising flow ramp drives the piston open at a speed far above the
-/// friction's regularisation velocity (`vs` lowered to 1e-7 m/s, which no
-/// steady state depends on): the friction is then fully engaged against the
-/// opening, and P along the ramp is the rising branch.
+/// A slow rising flow ramp drives the piston open, sliding: the presliding
+/// friction is then fully engaged against the opening (`z = +delta`), and P
+/// along the ramp is the rising branch.
 #[test]
 fn rising_branch_and_override_match_a_slow_ramp() {
     for setting in [100.0 * BAR, 315.0 * BAR] {
         let c = sheet().at_setting(setting).expect("setting");
-        let v = ParamValues {
-            vs: 1e-7,
-            ..with_yo(c.yo)
-        };
-        let p = Params::new(v).expect("valid");
+        let p = Params::new(with_yo(c.yo)).expect("valid");
         // 1 L/min per 0.1 s: the piston opens at ~40 um/s, where its viscous
         // damping (8)-(9) is worth ~1e-3 bar and the friction is saturated.
         let (dt, n) = (0.1, 119);

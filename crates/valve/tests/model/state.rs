@@ -4,7 +4,7 @@ use valve::model::{rest_state, Inputs, Outputs, State, FLOW_NAMES};
 
 #[test]
 fn rest_state_is_at_tank_pressure_and_at_rest() {
-    // docs/model.md section 8: P = P1 = P2 = Pt, x = y = vx = vy = 0
+    // docs/model.md section 8: P = P1 = P2 = Pt, x = y = vx = vy = 0, z = 0
     let u = Inputs {
         av: 1e-5,
         Qp: 5e-4,
@@ -12,7 +12,7 @@ fn rest_state_is_at_tank_pressure_and_at_rest() {
     };
     assert_eq!(
         rest_state(&u),
-        State::from([3.2e5, 3.2e5, 3.2e5, 0.0, 0.0, 0.0, 0.0])
+        State::from([3.2e5, 3.2e5, 3.2e5, 0.0, 0.0, 0.0, 0.0, 0.0])
     );
 }
 
@@ -47,7 +47,7 @@ fn the_lifts_are_the_clamped_positions() {
         (1e-4, 2e-5, 1e-4, 2e-5),
         (p.xmax + 1e-6, p.ymax + 1e-6, p.xmax, p.ymax),
     ] {
-        let s = State::from([1e7, 1e7, 1e7, x, 0.0, y, 0.0]);
+        let s = State::from([1e7, 1e7, 1e7, x, 0.0, y, 0.0, 0.0]);
         let o = valve::model::outputs(&p, &s, &u);
         assert_eq!((o.x_lift, o.y_lift), (want_x, want_y), "x = {x}, y = {y}");
     }
@@ -71,5 +71,20 @@ fn an_input_error_names_the_input_its_rule_and_its_unit() {
     assert_eq!(
         e.to_string().split(':').next(),
         Some("invalid input Qp = NaN")
+    );
+}
+
+/// The scenario CSV (`scenarios s1 --csv`) has a column per state, flow and input, in
+/// the order its rows are written: a state added to the model is a column too.
+#[test]
+fn scenario_csv_header_names_every_state_flow_and_input() {
+    let want: Vec<&str> = std::iter::once("t")
+        .chain(valve::model::STATE_NAMES)
+        .chain(FLOW_NAMES)
+        .chain(["av", "Qp", "Pt"])
+        .collect();
+    assert_eq!(
+        valve::scenario::CSV_HEADER.split(',').collect::<Vec<_>>(),
+        want
     );
 }

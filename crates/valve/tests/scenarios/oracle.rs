@@ -4,23 +4,23 @@
 //! (bounds: max |dP|, |dP1|, |dP2| <= 0.01 bar; x and y within 0.05 um).
 
 use differential_equations::prelude::*;
-use valve::model::{self, idx, Params, State};
+use valve::model::{self, idx, Params, State, N_STATES};
 use valve::scenario::{self, InputMode, RunSpec};
 
 struct S1Ode {
     params: Params,
 }
 
-impl ODE<f64, [f64; 7]> for S1Ode {
-    fn diff(&self, t: f64, y: &[f64; 7], dydt: &mut [f64; 7]) {
+impl ODE<f64, [f64; N_STATES]> for S1Ode {
+    fn diff(&self, t: f64, y: &[f64; N_STATES], dydt: &mut [f64; N_STATES]) {
         let f = model::derivatives(&self.params, &State::from(*y), &scenario::s1_inputs(t));
         dydt.copy_from_slice(f.as_slice());
     }
 
-    fn jacobian(&self, t: f64, y: &[f64; 7], j: &mut Matrix<f64>) {
+    fn jacobian(&self, t: f64, y: &[f64; N_STATES], j: &mut Matrix<f64>) {
         let jac = model::jacobian(&self.params, &State::from(*y), &scenario::s1_inputs(t));
-        for r in 0..7 {
-            for c in 0..7 {
+        for r in 0..N_STATES {
+            for c in 0..N_STATES {
                 j[(r, c)] = jac.dfdx[(r, c)];
             }
         }
@@ -31,15 +31,15 @@ impl ODE<f64, [f64; 7]> for S1Ode {
 /// nominal magnitude, fixed here and not taken from `simulator::NOMINAL`, so that
 /// the reference stays as tight when our integrator's tolerances change (with
 /// velocity tolerances of 1e-10 x 0.9 m/s, Radau5 itself is off by 4e-3 bar in P2).
-const REFERENCE_ATOL: [f64; 7] = [1e-5, 1e-5, 1e-5, 1e-14, 1e-12, 1e-14, 1e-12];
+const REFERENCE_ATOL: [f64; N_STATES] = [1e-5, 1e-5, 1e-5, 1e-14, 1e-12, 1e-14, 1e-12, 1e-16];
 
 /// The Radau5 solution on the 1 ms grid, integrated piecewise between the ramps'
 /// corners (0.1, 0.12, 1.0, 1.02 s) so that no step straddles a kink of the input.
-fn radau_s1(params: Params, rtol: f64) -> Vec<(f64, [f64; 7])> {
+fn radau_s1(params: Params, rtol: f64) -> Vec<(f64, [f64; N_STATES])> {
     let ode = S1Ode { params };
     let corners: [f64; 6] = [0.0, 0.1, 0.12, 1.0, 1.02, 1.5];
     let atol = REFERENCE_ATOL;
-    let mut y0: [f64; 7] = model::rest_state(&scenario::s1_inputs(0.0)).into();
+    let mut y0: [f64; N_STATES] = model::rest_state(&scenario::s1_inputs(0.0)).into();
     let mut out = vec![(0.0, y0)];
     for w in corners.windows(2) {
         let (k0, k1) = ((w[0] * 1e3).round() as i64, (w[1] * 1e3).round() as i64);
@@ -91,11 +91,11 @@ fn compare_with_radau5(params: Params, rtol: f64) {
     };
     let ours = scenario::simulate(&params, scenario::s1_inputs, &spec).expect("S1 runs");
     assert_eq!(ours.samples.len(), 1501);
-    let mut worst = [0.0f64; 7];
-    let mut worst_t = [0.0f64; 7];
+    let mut worst = [0.0f64; N_STATES];
+    let mut worst_t = [0.0f64; N_STATES];
     for ((t, yr), s) in reference.iter().zip(&ours.samples) {
         assert!((t - s.t).abs() < 1e-9, "grids differ: {t} vs {}", s.t);
-        for i in 0..7 {
+        for i in 0..N_STATES {
             let d = (yr[i] - s.x[i]).abs();
             if d > worst[i] {
                 worst[i] = d;
@@ -104,7 +104,7 @@ fn compare_with_radau5(params: Params, rtol: f64) {
         }
     }
     println!(
-        "max |dP| {:.3e} bar at {:.3} s, |dP1| {:.3e} bar, |dP2| {:.3e} bar, |dx| {:.3e} um, |dy| {:.3e} um, |dvx| {:.3e} mm/s, |dvy| {:.3e} mm/s",
+        "max |dP| {:.3e} bar at {:.3} s, |dP1| {:.3e} bar, |dP2| {:.3e} bar, |dx| {:.3e} um, |dy| {:.3e} um, |dvx| {:.3e} mm/s, |dvy| {:.3e} mm/s, |dz| {:.3e} nm",
         worst[idx::P] * 1e-5,
         worst_t[idx::P],
         worst[idx::P1] * 1e-5,
@@ -112,7 +112,8 @@ fn compare_with_radau5(params: Params, rtol: f64) {
         worst[idx::X] * 1e6,
         worst[idx::Y] * 1e6,
         worst[idx::VX] * 1e3,
-        worst[idx::VY] * 1e3
+        worst[idx::VY] * 1e3,
+        worst[idx::Z] * 1e9
     );
     for (i, name) in [(idx::P, "P"), (idx::P1, "P1"), (idx::P2, "P2")] {
         assert!(
@@ -130,4 +131,11 @@ fn compare_with_radau5(params: Params, rtol: f64) {
             worst_t[i]
         );
     }
+    // the presliding displacement to 0.5 % of delta (measured: 0.01 nm, 0.05 nm)
+    assert!(
+        worst[idx::Z] <= 5e-3 * params.values().delta,
+        "max |dz| = {} nm at t = {} s",
+        worst[idx::Z] * 1e9,
+        worst_t[idx::Z]
+    );
 }
