@@ -31,7 +31,9 @@ fn main() {
         // the data sheet's settings `ky yo / aP0` with SETTING=screw, else p_set
         let v = if std::env::var("SETTING").is_ok_and(|s| s == "screw") {
             ParamValues {
-                yo: valve::datasheet::equilibrium::yo_for_setting(&v, setting * 1e5),
+                yo: valve::datasheet::SetBy::PilotBalance
+                    .yo(&v, setting * 1e5)
+                    .expect("a pilot balance"),
                 ..v
             }
         } else {
