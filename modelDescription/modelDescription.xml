@@ -546,7 +546,7 @@
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="realtime" valueReference="402" causality="parameter" variability="fixed" initial="exact"
-      description="Co-Simulation for real time: each step integrates by fixed internal steps of at most 10 us, none rejected, so a step of a given size always costs the same bounded work (the error is then not controlled by the tolerance)">
+      description="Co-Simulation for real time: each step integrates by fixed internal steps of at most 6.25 us, none rejected, so a step of a given size always costs the same bounded work (the error is then not controlled by the tolerance)">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- The lifts a user reads (docs/model.md section 4): the openings, 0 at rest. -->

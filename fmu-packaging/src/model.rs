@@ -139,7 +139,7 @@ mod tests {
         assert_eq!(m.vr("P").unwrap(), 0);
         assert_eq!(m.start("Qp").unwrap(), 5e-4);
         assert!(m.start("P").is_err(), "an output has no start");
-        assert_eq!(m.real_outputs().len(), 14);
+        assert_eq!(m.real_outputs().len(), 16);
         assert_eq!(m.unit("Pa").unwrap().base.len(), 3);
         let pump = Model::parse(include_str!("../../pump_circuit/modelDescription.xml")).unwrap();
         assert!(!pump.can_interpolate_inputs);

@@ -145,11 +145,12 @@ pub struct ValveSim {
     realtime: bool,
 }
 
-/// Largest internal step of the real-time mode [s]: 10 us, a tenth of a 10 kHz
-/// hardware-in-the-loop period, short against the 2 kHz pilot mode (the fastest
-/// mode that carries the pressure) and handled stably by the L-stable Rodas4 for
-/// the faster seat contacts.
-pub const REALTIME_STEP: f64 = 1e-5;
+/// Largest internal step of the real-time mode [s]: 6.25 us, 16 steps in a 10 kHz
+/// hardware-in-the-loop period: short against the 2 kHz pilot mode (the fastest mode
+/// that carries the pressure) and against the presliding friction's relaxation
+/// `|vx| / delta` while the piston slides (at 10 us S1 was 1.1 bar off the adaptive
+/// run, at 6.25 us 0.05 bar); the L-stable Rodas4 damps the faster seat contacts.
+pub const REALTIME_STEP: f64 = 6.25e-6;
 
 fn options(rtol: f64) -> Result<SolverOptions<N_STATES>, SolverError> {
     if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) {

@@ -192,7 +192,8 @@ fn sample(sim: &ValveSim) -> Sample {
 }
 
 /// CSV column names, all SI.
-pub const CSV_HEADER: &str = "t,P,P1,P2,x,vx,y,vy,z,Q1,Q2,Qv,Qts,Qtp,Ql,Qrv,av,Qp,Pt";
+pub const CSV_HEADER: &str =
+    "t,P,P1,P2,x,vx,y,vy,z,Q1,Q2,Qv,Qts,Qtp,Ql,Qrv,x_lift,y_lift,av,Qp,Pt";
 
 /// Write a trajectory as CSV (SI units, header [`CSV_HEADER`]).
 pub fn write_csv(traj: &Trajectory, mut w: impl Write) -> std::io::Result<()> {
@@ -201,7 +202,8 @@ pub fn write_csv(traj: &Trajectory, mut w: impl Write) -> std::io::Result<()> {
         let o = &s.out;
         write!(w, "{:e}", s.t)?;
         for v in s.x.iter().chain(&[
-            o.Q1, o.Q2, o.Qv, o.Qts, o.Qtp, o.Ql, o.Qrv, s.u.av, s.u.Qp, s.u.Pt,
+            o.Q1, o.Q2, o.Qv, o.Qts, o.Qtp, o.Ql, o.Qrv, o.x_lift, o.y_lift, s.u.av, s.u.Qp,
+            s.u.Pt,
         ]) {
             write!(w, ",{v:e}")?;
         }

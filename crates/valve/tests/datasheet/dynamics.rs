@@ -181,7 +181,11 @@ fn first_set_reproduces_an_independent_solution() {
         t.p_steady / BAR
     );
     assert!((t.p_peak / BAR - 129.0).abs() < 1.0 && (t.t_peak - 0.121).abs() < 1e-3);
-    assert!((t.t_settle - 0.127).abs() < 1e-3 && (t.p_steady / BAR - 114.6).abs() < 0.1);
+    // Settled: the independent solution's ~114.6 bar at ~0.127 s had the first friction law,
+    // whose piston crept to the friction-free state; the presliding law holds it inside the
+    // friction band, 114.42 bar at 0.1265 s (the oracle of tests/python/oracle follows the
+    // new law independently: test_oracle_transients.py, the first set within 0.01 bar).
+    assert!((t.t_settle - 0.1265).abs() < 1e-3 && (t.p_steady / BAR - 114.42).abs() < 0.1);
     // And the first set's own yo (2 mm) gives the setting ky yo / aP0 = 99.0 bar.
     let p = Params::new(first_set()).expect("valid");
     assert!(

@@ -33,25 +33,44 @@ fn grid_point(pts: &[StabilityPoint], setting: f64, q: f64) -> &StabilityPoint {
         .expect("grid point")
 }
 
-/// At `setting`, `q`: the engine's least damped mode of the steady state
-/// against the ringing of the model displaced along that mode by `rel` (of the
-/// state's scale). Returns the engine's mode, or `None` (and says so) if that
-/// is damped so strongly (zeta > 0.25) that it rings too few cycles above the
+/// The valve a frictionless copy ([`free`]) was made from: the test sets' friction
+/// (both sets have the same) put back.
+fn modelled(v0: &ParamValues) -> ParamValues {
+    if (v0.fc, v0.Fpr, v0.s1) == (0.0, 0.0, 0.0) {
+        let c = candidate();
+        ParamValues {
+            fc: c.fc,
+            Fpr: c.Fpr,
+            s1: c.s1,
+            ..*v0
+        }
+    } else {
+        *v0
+    }
+}
+
 /// The precompression of `v0` at `setting` [Pa]: the first set is screw-set (its
-/// settings are pilot balances), the others are set by their set pressure.
+/// settings are pilot balances), the others are set by their set pressure; a
+/// frictionless copy takes the precompression of the valve it was made from, as the
+/// engine's `frictionless` does.
 fn yo_at(v0: &ParamValues, setting: f64) -> f64 {
-    by_of(v0).yo(v0, setting).expect("a reachable setting")
+    let m = modelled(v0);
+    by_of(&m).yo(&m, setting).expect("a reachable setting")
 }
 
 /// What a setting of `v0` is (see [`yo_at`]).
 fn by_of(v0: &ParamValues) -> SetBy {
-    if *v0 == first_set() {
+    if modelled(v0) == first_set() {
         SetBy::PilotBalance
     } else {
         SetBy::Pressure
     }
 }
 
+/// At `setting`, `q`: the engine's least damped mode of the steady state
+/// against the ringing of the model displaced along that mode by `rel` (of the
+/// state's scale). Returns the engine's mode, or `None` (and says so) if that
+/// is damped so strongly (zeta > 0.25) that it rings too few cycles above the
 /// integrator's noise to be measured to 0.2 %.
 fn check_ringing(v0: &ParamValues, setting: f64, q: f64, rel: f64) -> Option<Mode> {
     let v = ParamValues {
@@ -114,6 +133,12 @@ fn check_ringing(v0: &ParamValues, setting: f64, q: f64, rel: f64) -> Option<Mod
         r.zeta(),
         r.cycles
     );
+    // Fewer than 5 full cycles above the integrator's noise (a damping ratio near the
+    // limit above) resolve the damping ratio too coarsely for the 0.2 % asked below.
+    if r.cycles < 5 {
+        println!("  only {} full cycles: not measurable to 0.2 %", r.cycles);
+        return None;
+    }
     // The engine's reported frequency, damping ratio and decay rate are the ringing's.
     assert!(
         (r.freq / m.freq - 1.0).abs() < 0.002,
@@ -136,11 +161,13 @@ fn check_ringing(v0: &ParamValues, setting: f64, q: f64, rel: f64) -> Option<Mod
     Some(m)
 }
 
-/// `v` with the Coulomb friction removed (the main piston free).
+/// `v` with the Coulomb friction removed (the main piston free), as the engine's
+/// `frictionless`: no Coulomb force, no presliding damping.
 fn free(v: ParamValues) -> ParamValues {
     ParamValues {
         fc: 0.0,
         Fpr: 0.0,
+        s1: 0.0,
         ..v
     }
 }

@@ -29,8 +29,15 @@ fn near(value: f64, expected: f64, rel: f64, what: &str) {
 
 #[test]
 fn dcv_closed_steady_state_of_the_first_set_matches_the_reference_figures() {
-    // docs/model.md section 9: the independent solution of the first set.
-    let (p, u, x) = solve_with(Params::new(FIRST_SET).unwrap(), 0.0);
+    // docs/model.md section 9: the independent solution of the first set, which has the
+    // piston free of friction at rest (the first law's tanh(0) = 0): the same equilibrium as
+    // the set with its Coulomb friction removed. (With it, steady_init is the rising branch.)
+    let free = valve::model::ParamValues {
+        fc: 0.0,
+        Fpr: 0.0,
+        ..FIRST_SET
+    };
+    let (p, u, x) = solve_with(Params::new(free).unwrap(), 0.0);
     assert!(scaled_residual(&p, &u, &x) <= STEADY_TOL);
     near(x[idx::P], 114.6e5, 0.01, "P");
     near(x[idx::P1], 111.5e5, 0.01, "P1");
