@@ -2,11 +2,10 @@
 from docs/model.md (sections 3-7, 10) and the model contract's set pressure (p_set: the static
 inlet pressure at which the valve passes Q_set on the rising branch), not from the Rust solver.
 
-A steady state has vx = vy = 0 and the five other derivatives zero. The Coulomb friction of (14),
+A steady state has vx = vy = 0 and the other derivatives zero. The Coulomb friction of (14),
 Fc = Fpr + fc max(P1, 0), holds the piston with the sign of the motion that led there: on the
-rising branch (flow increasing, piston opening) it closes, Ff = +Fc; on the falling branch it
-opens, Ff = -Fc. The oracle's rhs has Ff = Fc tanh(vx / vs) = 0 at vx = 0, so the branch's
-friction is added to the piston's equation here.
+rising branch (flow increasing, piston opening) it closes, Ff = +Fc, the presliding state at
+z = +delta; on the falling branch it opens, Ff = -Fc, z = -delta ("static": z = 0, no friction).
 
 Solved by scipy.optimize.root (MINPACK's hybrid Powell method) in scaled unknowns, each flow from
 the state at the previous one (continuation in the flow).
@@ -20,7 +19,7 @@ from scipy.optimize import brentq, root
 
 from . import valve
 
-# "static": no friction, the state a slow ramp of the regularised law Fc tanh(vx / vs) creeps to
+# "static": no friction (z = 0), the friction-free middle of the two branches
 SIGN = {"rising": 1.0, "falling": -1.0, "static": 0.0}
 # unknown scales: pressures in 100 bar, lifts in 0.1 mm
 _SCALE = np.array([1e7, 1e7, 1e7, 1e-4, 1e-4])
@@ -28,16 +27,16 @@ _SCALE = np.array([1e7, 1e7, 1e7, 1e-4, 1e-4])
 
 def _residual(z, Q, p, sign):
     P, P1, P2, x, y = z * _SCALE
-    s = (P, P1, P2, x, 0.0, y, 0.0)
+    # the presliding state of (14) at the branch's end of its band: Ff = sign Fc
+    s = (P, P1, P2, x, 0.0, y, 0.0, sign * p.delta)
     f = valve.rhs(s, (0.0, Q, 0.0), p)
-    Fc = p.Fpr + p.fc * max(P1, 0.0)
     qs = abs(Q) + 1e-5
     return np.array(
         [
             f[0] * p.V / p.B / qs,
             f[1] * p.V1 / p.B / qs,
             f[2] * p.V2 / p.B / qs,
-            (f[4] - sign * Fc / p.ms) * p.ms / (p.As * 1e7),
+            f[4] * p.ms / (p.As * 1e7),
             f[6] * p.my / (p.aP0 * 1e7),
         ]
     )
