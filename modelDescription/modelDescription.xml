@@ -11,7 +11,8 @@
     Real   0-99    outputs: 0-6 the states P P1 P2 x vx y vy, 10-16 the flows
     Real 100-199   inputs av Qp Pt
     Real 200-299   parameters, in docs/model.md section 8 table order (200 rho ... 238 zc)
-    Real 300-399   reserved for the state derivatives der(P) ... der(vy) (Model Exchange)
+    Real 300-349   reserved for the state derivatives der(P) ... der(vy) (Model Exchange)
+    Real 350-399   the event indicators (locals, Model Exchange: zero where the equations kink)
     Boolean 400-   steady_init
   ScalarVariable indices (ModelStructure) are positions in ModelVariables: new variables
   are appended at the end so that existing indices never change.
@@ -27,7 +28,7 @@
   license="MIT OR Apache-2.0"
   generationTool="pilot_valve fmu-packaging"
   variableNamingConvention="flat"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="9">
 
   <ModelExchange
     modelIdentifier="pilot_valve"
@@ -528,6 +529,54 @@
     <ScalarVariable name="realtime" valueReference="402" causality="parameter" variability="fixed" initial="exact"
       description="Co-Simulation for real time: each step integrates by fixed internal steps of at most 10 us, none rejected, so a step of a given size always costs the same bounded work (the error is then not controlled by the tolerance)">
       <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- Event indicators (Model Exchange), in the order of fmi2GetEventIndicators: continuous
+         functions of the state whose zeros are the kinks and jumps of the right-hand side
+         (crates/valve/src/model/events.rs). Negative is the contact side. -->
+    <!-- index 70 -->
+    <ScalarVariable name="ei_x_seat" valueReference="350" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: the piston lift x; zero where the piston meets its seat (the seat stop begins, the clamp of the main area as(x) kinks), (7), (22)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="ei_x_seat_force" valueReference="351" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: max(x, x + vx cx/kc); negative exactly where the seat stop max(0, -kc x - cx vx) pushes, zero where that force kinks in contact or contact begins, (7)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="ei_x_stroke" valueReference="352" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: xmax - x; zero where the piston reaches its stroke stop (the clamp of as(x) kinks), (7), (22)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="ei_x_stroke_force" valueReference="353" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: max(xmax - x, xmax - x - vx cx/kc); negative exactly where the stroke stop min(0, -kc (x - xmax) - cx vx) pushes, (7)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="ei_y_seat" valueReference="354" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: the poppet lift y; zero where the poppet meets its seat (the seat stop begins, the clamps of app(y) and aP(y) kink), (19), (22), (23)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="ei_y_seat_force" valueReference="355" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: max(y, y + vy cyc/kc); negative exactly where the seat stop max(0, -kc y - cyc vy) pushes, (19)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="ei_y_stroke" valueReference="356" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: ymax - y; zero where the poppet reaches its stroke stop (the clamps of app(y) and aP(y) kink), (19), (22), (23)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="ei_y_stroke_force" valueReference="357" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: max(ymax - y, ymax - y - vy cyc/kc); negative exactly where the stroke stop min(0, -kc (y - ymax) - cyc vy) pushes, (19)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="ei_P1" valueReference="358" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: the first cavity pressure P1; zero at the kink of the friction's fc max(P1, 0), (14)">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
   </ModelVariables>
 

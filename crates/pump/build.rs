@@ -21,6 +21,7 @@ fn main() {
         outputs: table::OUTPUT_NAMES.to_vec(),
         states: Vec::new(),
         flags: Vec::new(),
+        event_indicators: Vec::new(),
     };
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let xml = root

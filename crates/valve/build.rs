@@ -28,6 +28,7 @@ fn main() {
             .collect(),
         states: table::STATE_NAMES.to_vec(),
         flags: table::FLAGS.to_vec(),
+        event_indicators: table::EVENT_INDICATOR_NAMES.to_vec(),
     };
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let xml = root

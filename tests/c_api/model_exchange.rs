@@ -117,10 +117,18 @@ fn an_importers_calling_sequence_and_the_values_it_gets() {
             OK
         );
         assert_eq!((enter, term), (fmi2False, fmi2False));
-        assert_eq!(fmi2GetEventIndicators(c, null_mut(), 0), OK, "0 indicators");
-        let mut z = [0.0];
+        // The event indicators: the model's, also readable by fmi2GetReal.
+        let mut z = [f64::NAN; model::N_EVENT_INDICATORS];
+        assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), z.len()), OK);
+        assert_eq!(z, model::event_indicators(&p, &xs));
+        for (k, name) in model::EVENT_INDICATOR_NAMES.iter().enumerate() {
+            let vr = md::VARIABLES.iter().find(|v| v.name == *name).unwrap().vr;
+            assert_eq!(get(c, vr), z[k], "{name} readable by fmi2GetReal");
+        }
         assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), 1), ERROR);
-        assert!(logged(&host, 3, "0 event indicators"));
+        let n = model::N_EVENT_INDICATORS;
+        assert!(logged(&host, 3, &format!("ni = 1, but the model has {n} event indicators")));
+        assert_eq!(fmi2GetEventIndicators(c, null_mut(), 0), ERROR);
         // A time event from the importer: back to event mode and out again.
         assert_eq!(fmi2EnterEventMode(c), OK);
         assert_eq!(fmi2NewDiscreteStates(c, &mut ev), OK);

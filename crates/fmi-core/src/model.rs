@@ -268,6 +268,19 @@ pub trait FmiModel: Clone + Serialize + DeserializeOwned + Send + 'static {
         let _ = nominal;
         Err(ModelError::error("not supported: Model Exchange"))
     }
+    /// Number of event indicators (numberOfEventIndicators in FMI 2.0, the
+    /// `<EventIndicator>` elements in FMI 3.0). Default 0: no kinks the
+    /// importer's integrator has to stop at.
+    fn n_event_indicators(&self) -> usize {
+        0
+    }
+    /// fmi2GetEventIndicators: continuous functions of the state whose zeros are
+    /// where the right-hand side has a kink or a jump (`z.len() ==
+    /// n_event_indicators()`, checked by the layer).
+    fn event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
+        let _ = z;
+        Err(ModelError::error("not supported: event indicators"))
+    }
 
     /// Whether this model was switched to Model Exchange by
     /// [`FmiModel::enter_model_exchange`] (`None`: the model does not say).

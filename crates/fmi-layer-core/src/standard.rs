@@ -75,8 +75,6 @@ pub trait Standard: Sized + 'static {
     const NX: &'static str;
     /// The name of the number of event indicators in messages.
     const NI: &'static str;
-    /// What the model has instead of event indicators, in messages.
-    const NO_EVENT_INDICATORS: &'static str;
     /// The name of the instantiation's GUID / token argument.
     const TOKEN: &'static str;
     /// What the token is compared with, in messages.

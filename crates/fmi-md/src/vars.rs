@@ -123,6 +123,8 @@ pub enum Bound {
     Output(usize),
     Derivative(usize),
     Flag(usize),
+    /// The i-th event indicator (a local continuous Real, FMI 3.0 `<EventIndicator>`).
+    EventIndicator(usize),
 }
 
 /// What an FMU's FMI 3.0 description declares beyond its variables (the

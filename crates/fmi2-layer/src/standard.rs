@@ -45,7 +45,6 @@ impl Standard for Fmi2 {
     const LEN_NOTE: &'static str = "";
     const NX: &'static str = "nx";
     const NI: &'static str = "ni";
-    const NO_EVENT_INDICATORS: &'static str = "0 event indicators (numberOfEventIndicators=\"0\")";
     const TOKEN: &'static str = "fmuGUID";
     const TOKEN_OF: &'static str = "this FMU's GUID";
     const KIND_WORD: &'static str = "FMU type";

@@ -47,7 +47,6 @@ impl Standard for Fmi3 {
     const LEN_NOTE: &'static str = " (every variable of this FMU is a scalar)";
     const NX: &'static str = "nContinuousStates";
     const NI: &'static str = "nEventIndicators";
-    const NO_EVENT_INDICATORS: &'static str = "no event indicators";
     const TOKEN: &'static str = "instantiationToken";
     const TOKEN_OF: &'static str = "this FMU's";
     const KIND_WORD: &'static str = "interface";

@@ -1,7 +1,7 @@
 //! Model Exchange: event and continuous-time mode, time, states, derivatives.
-//! The models behind the layers have no events (no event indicators, no time
-//! events): the event iteration ends at once and the integrator is never
-//! stopped; what a standard returns for that is its layer's.
+//! The models behind the layers have no discrete states and no time events: an
+//! event (a zero crossing of an event indicator) has nothing to update, the event
+//! iteration ends at once; what a standard returns for that is its layer's.
 
 use super::Core;
 use crate::failure::{CallResult, Failure};
@@ -75,17 +75,22 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
         self.state_vector(nominal, M::nominals)
     }
 
-    /// The models behind the layers have no event indicators: `n` must be 0.
+    /// The model's event indicators (`n` must be the model's number).
     pub fn get_event_indicators(&self, indicators: &mut [f64]) -> CallResult<S::Status> {
-        if indicators.is_empty() {
-            Ok(S::Status::OK)
-        } else {
-            Err(Failure::error(format!(
-                "{} = {}, but the model has {}",
+        let n = self.model.n_event_indicators();
+        if indicators.len() != n {
+            return Err(Failure::error(format!(
+                "{} = {}, but the model has {n} event indicators",
                 S::NI,
                 indicators.len(),
-                S::NO_EVENT_INDICATORS
-            )))
+            )));
         }
+        if n == 0 {
+            return Ok(S::Status::OK);
+        }
+        self.model
+            .event_indicators(indicators)
+            .map_err(|e| Failure::model(e, false, format_args!("")))?;
+        Ok(S::Status::OK)
     }
 }

@@ -120,6 +120,7 @@ pub(crate) fn bind(
                 .and_then(|s| s.strip_suffix(')'))
                 .and_then(|s| position(d.states.iter().copied(), s))
                 .map(Bound::Derivative),
+            "local" if real => position(d.event_indicators.iter().copied(), n).map(Bound::EventIndicator),
             _ => None,
         };
         match bound {
@@ -129,13 +130,14 @@ pub(crate) fn bind(
             }
             None => {
                 c.bad(format!(
-                    "variable `{n}` ({:?} {}) is not declared by the model's code: not one of its parameters {:?}, inputs {:?}, outputs {:?}, Boolean flags {:?}, or der(<state>) of its states {:?}",
+                    "variable `{n}` ({:?} {}) is not declared by the model's code: not one of its parameters {:?}, inputs {:?}, outputs {:?}, Boolean flags {:?}, event indicators {:?}, or der(<state>) of its states {:?}",
                     v.ty,
                     v.causality,
                     d.params.iter().map(|r| r.name).collect::<Vec<_>>(),
                     d.inputs.iter().map(|r| r.name).collect::<Vec<_>>(),
                     d.outputs,
                     d.flags.iter().map(|f| f.0).collect::<Vec<_>>(),
+                    d.event_indicators,
                     d.states,
                 ));
                 // A placeholder; the build fails anyway.
@@ -149,7 +151,8 @@ pub(crate) fn bind(
         .map(|r| r.name)
         .chain(d.inputs.iter().map(|r| r.name))
         .chain(d.outputs.iter().copied())
-        .chain(d.flags.iter().map(|f| f.0));
+        .chain(d.flags.iter().map(|f| f.0))
+        .chain(d.event_indicators.iter().copied());
     for n in declared {
         if !seen.contains(n) {
             c.bad(format!(
@@ -163,6 +166,18 @@ pub(crate) fn bind(
                 "state `{s}` is not one of the model's outputs (every state is an output here)"
             ));
         }
+    }
+    // The indicator vector is in the XML's order of the indicators: it must be the model's.
+    let order: Vec<&str> = vars
+        .iter()
+        .filter(|v| v.ty == Type::Real && v.causality == "local" && v.derivative.is_none())
+        .map(|v| v.name.as_str())
+        .collect();
+    if order != d.event_indicators {
+        c.bad(format!(
+            "the XML's event indicators are {order:?}, the model's are {:?} (same names, same order)",
+            d.event_indicators
+        ));
     }
     if model_exchange {
         // The state vector is in the order of the derivatives in ModelVariables

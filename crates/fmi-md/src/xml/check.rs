@@ -117,6 +117,8 @@ pub struct Checked {
     pub outputs: Vec<Unknown>,
     pub derivatives: Vec<Unknown>,
     pub initial_unknowns: Vec<Unknown>,
+    /// The 1-based indices of the event indicators, in their order.
+    pub event_indicators: Vec<usize>,
 }
 
 fn num(s: &str) -> Option<f64> {
@@ -158,12 +160,13 @@ fn initial_rule(
 }
 
 /// The project's value-reference layout (see the comment in the XML).
-fn vr_range(ty: Type, causality: &str) -> Option<(u32, u32, &'static str)> {
+fn vr_range(ty: Type, causality: &str, derivative: bool) -> Option<(u32, u32, &'static str)> {
     match (ty, causality) {
+        (Type::Real, "local") if !derivative => Some((350, 399, "Real locals (event indicators)")),
         (Type::Real, "output") => Some((0, 99, "Real outputs")),
         (Type::Real, "input") => Some((100, 199, "Real inputs")),
         (Type::Real, "parameter" | "calculatedParameter") => Some((200, 299, "Real parameters")),
-        (Type::Real, "local") => Some((300, 399, "Real locals (state derivatives)")),
+        (Type::Real, "local") => Some((300, 349, "Real locals (state derivatives)")),
         (Type::Boolean, _) => Some((400, 499, "Booleans")),
         _ => None,
     }
@@ -360,7 +363,7 @@ fn variable(
             v
         });
     }
-    if let Some((lo, hi, what)) = vr_range(ty, &causality) {
+    if let Some((lo, hi, what)) = vr_range(ty, &causality, derivative.is_some()) {
         if vr != u32::MAX && !(lo..=hi).contains(&vr) {
             ctx.bad(format!(
                 "{at}: valueReference {vr} is outside {lo}-{hi}, the range of the {what}"
@@ -522,18 +525,19 @@ pub fn check(
     if md.variable_naming_convention.as_deref() != Some("flat") {
         c.bad("variableNamingConvention must be \"flat\"".into());
     }
-    if md
+    let number_of_event_indicators = match md
         .number_of_event_indicators
         .as_deref()
         .map(str::trim)
-        .unwrap_or("0")
-        != "0"
+        .map(str::parse::<usize>)
     {
-        c.bad(
-            "numberOfEventIndicators must be 0 (the FMI layers of this workspace have no events)"
-                .into(),
-        );
-    }
+        None => 0,
+        Some(Ok(n)) => n,
+        Some(Err(_)) => {
+            c.bad("numberOfEventIndicators is not a non-negative integer".into());
+            0
+        }
+    };
     let model_identifier = match &md.co_simulation {
         None => {
             c.bad("no <CoSimulation> element".into());
@@ -821,6 +825,29 @@ pub fn check(
                 .into(),
         );
     }
+    // Event indicators: the local Reals that are not state derivatives, in XML
+    // order (the order of fmi2GetEventIndicators and of FMI 3.0's
+    // <EventIndicator> list); continuous, computed by the FMU.
+    let event_indicators: Vec<usize> = vars
+        .iter()
+        .filter(|v| v.ty == Type::Real && v.causality == "local" && v.derivative.is_none())
+        .map(|v| v.index)
+        .collect();
+    for &i in &event_indicators {
+        let v = &vars[i - 1];
+        if v.variability != "continuous" || v.initial.as_deref() != Some("calculated") {
+            c.bad(format!(
+                "event indicator `{}` must be continuous with initial=\"calculated\" (computed by the FMU)",
+                v.name
+            ));
+        }
+    }
+    if event_indicators.len() != number_of_event_indicators {
+        c.bad(format!(
+            "numberOfEventIndicators=\"{number_of_event_indicators}\", but the XML has {} event indicators (local Reals that are not derivatives)",
+            event_indicators.len()
+        ));
+    }
     let bindings = match declared {
         Some(d) => bind::bind(c, &vars, &states, md.model_exchange.is_some(), d),
         None => Vec::new(),
@@ -920,6 +947,7 @@ pub fn check(
             outputs,
             derivatives,
             initial_unknowns,
+            event_indicators,
         })
     } else {
         Err(ctx.problems)

@@ -64,4 +64,8 @@ pub struct Declared {
     pub states: Vec<&'static str>,
     /// Boolean fixed parameters with their defaults.
     pub flags: Vec<(&'static str, bool)>,
+    /// The event indicators, by name, in the order of the model's indicator
+    /// vector (local continuous Reals of the XML in the same order; their
+    /// number is numberOfEventIndicators).
+    pub event_indicators: Vec<&'static str>,
 }

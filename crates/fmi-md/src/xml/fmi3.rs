@@ -11,7 +11,9 @@
 //! `Boolean`, `String`). What FMI 3.0 changes: `derivative` names the
 //! state's value reference; ModelStructure refers to value references
 //! (`Output`, `ContinuousStateDerivative`, `InitialUnknown`, in the FMI 2.0
-//! lists' order, with the same dependencies and kinds). What FMI 3.0 adds:
+//! lists' order, with the same dependencies and kinds; `EventIndicator`, one per
+//! event indicator of FMI 2.0, the local Reals that are not derivatives, in
+//! their order). What FMI 3.0 adds:
 //! the independent variable `time` ([`TIME_VR`], FMI 3.0 requires exactly
 //! one; with the unit `s`), the capability flags ([`Fmi3Capabilities`]) and
 //! `intermediateUpdate="true"` on the continuous inputs and outputs the
@@ -322,6 +324,10 @@ pub fn generate(c: &Checked, caps: &Fmi3Capabilities, source: &str) -> Result<St
     for u in &c.initial_unknowns {
         unknown(w, c, "InitialUnknown", u);
     }
+    // The FMI 2.0 description has no dependencies for them: none (all knowns).
+    for &i in &c.event_indicators {
+        writeln!(w, "    <EventIndicator{}/>", attr("valueReference", &c.vars[i - 1].vr.to_string())).unwrap();
+    }
     writeln!(w, "  </ModelStructure>\n").unwrap();
     writeln!(w, "</fmiModelDescription>").unwrap();
     Ok(o)
@@ -421,6 +427,43 @@ mod tests {
             "no initial on inputs"
         );
         assert!(!x.contains("fmi2"), "no FMI 2.0 names left");
+    }
+
+    /// [`FMI2`] with one event indicator `ei` (vr 350) and the count `n` in the header.
+    fn with_indicator(vr: u32, n: usize) -> String {
+        FMI2.replace(
+            r#"numberOfEventIndicators="0""#,
+            &format!(r#"numberOfEventIndicators="{n}""#),
+        )
+        .replace(
+            "  </ModelVariables>",
+            &format!(
+                r#"    <ScalarVariable name="ei" valueReference="{vr}" causality="local" variability="continuous" initial="calculated" description="x">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+  </ModelVariables>"#
+            ),
+        )
+    }
+
+    #[test]
+    fn event_indicators_are_counted_checked_and_listed() {
+        let c = crate::xml::read(&with_indicator(350, 1), "x", None, Some("tiny")).unwrap();
+        assert_eq!(c.event_indicators, [6]);
+        let x = generate(&c, &CAPS, "x").unwrap();
+        assert!(x.contains(r#"<EventIndicator valueReference="350"/>"#), "{x}");
+        let last_initial = x.rfind("<InitialUnknown").unwrap();
+        assert!(x.find("<EventIndicator").unwrap() > last_initial, "the schema's order");
+        // The count must be the number of indicators.
+        for n in [0, 2] {
+            let e = crate::xml::read(&with_indicator(350, n), "x", None, Some("tiny")).unwrap_err();
+            assert!(e.iter().any(|m| m.contains("numberOfEventIndicators")), "{e:?}");
+        }
+        // An indicator in the derivatives' range is refused.
+        let e = crate::xml::read(&with_indicator(301, 1), "x", None, Some("tiny")).unwrap_err();
+        assert!(e.iter().any(|m| m.contains("350-399")), "{e:?}");
+        // No indicators: no element.
+        assert!(!generated().contains("EventIndicator"));
     }
 
     #[test]

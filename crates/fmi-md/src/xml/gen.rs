@@ -225,6 +225,7 @@ pub fn generate(c: &Checked, xml_path: &str) -> String {
             Bound::Output(i) => format!("Bound::Output({i})"),
             Bound::Derivative(i) => format!("Bound::Derivative({i})"),
             Bound::Flag(i) => format!("Bound::Flag({i})"),
+            Bound::EventIndicator(i) => format!("Bound::EventIndicator({i})"),
         };
         writeln!(w, "        {} => Some({b}),", v.vr).unwrap();
     }

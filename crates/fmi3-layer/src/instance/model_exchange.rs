@@ -38,7 +38,7 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn get_number_of_event_indicators(&self, n: &mut usize) -> CallResult {
-        *n = 0;
+        *n = self.model.n_event_indicators();
         Ok(fmi3Status::fmi3OK)
     }
 

@@ -178,6 +178,29 @@ fn model_structure_carries_over_with_value_references() {
         .map(|(_, a)| a["valueReference"].parse().unwrap())
         .collect();
     assert_eq!(ders, DERS);
+    // The event indicators, in the model's order, after the InitialUnknowns
+    // (the schema's sequence), each a local continuous Float64.
+    let tags: Vec<&str> = els.iter().map(|(t, _)| t.as_str()).collect();
+    let first = tags.iter().position(|t| *t == "EventIndicator").expect("EventIndicator");
+    let last_initial = tags.iter().rposition(|t| *t == "InitialUnknown").unwrap();
+    assert!(first > last_initial);
+    let indicators: Vec<u32> = els
+        .iter()
+        .filter(|(t, _)| t == "EventIndicator")
+        .map(|(_, a)| a["valueReference"].parse().unwrap())
+        .collect();
+    let expected: Vec<u32> = valve::model::EVENT_INDICATOR_NAMES
+        .iter()
+        .map(|n| md::VARIABLES.iter().find(|v| v.name == *n).unwrap().vr)
+        .collect();
+    assert_eq!(indicators, expected);
+    for vr in &expected {
+        let (_, a) = els
+            .iter()
+            .find(|(t, a)| t == "Float64" && a["valueReference"] == vr.to_string())
+            .unwrap();
+        assert_eq!((a["causality"].as_str(), a["variability"].as_str()), ("local", "continuous"));
+    }
 }
 
 #[test]

@@ -33,7 +33,7 @@ fn the_importers_calling_sequence() {
         assert_eq!((api.fmi3GetNumberOfContinuousStates)(c, &mut n), OK);
         assert_eq!(n, NX);
         assert_eq!((api.fmi3GetNumberOfEventIndicators)(c, &mut n), OK);
-        assert_eq!(n, 0);
+        assert_eq!(n, valve::model::N_EVENT_INDICATORS);
         enter_init(c, 1e-6, Some(0.5));
         let mut x = [f64::NAN; NX];
         assert_eq!((api.fmi3GetContinuousStates)(c, x.as_mut_ptr(), NX), OK);
@@ -59,6 +59,16 @@ fn the_importers_calling_sequence() {
         assert_eq!((api.fmi3SetContinuousStates)(c, x.as_ptr(), NX), OK);
         assert_eq!(get(c, md::VR_P), 1e5);
         assert_eq!(get(c, VR_TIME), 1e-4);
+        // The event indicators at these states, also readable by fmi3GetFloat64.
+        let mut z = [f64::NAN; valve::model::N_EVENT_INDICATORS];
+        assert_eq!((api.fmi3GetEventIndicators)(c, z.as_mut_ptr(), z.len()), OK);
+        let p = valve::model::Params::default();
+        assert_eq!(z, valve::model::event_indicators(&p, &valve::model::State::from(x)));
+        for (k, name) in valve::model::EVENT_INDICATOR_NAMES.iter().enumerate() {
+            let vr = md::VARIABLES.iter().find(|v| v.name == *name).unwrap().vr;
+            assert_eq!(get(c, vr), z[k], "{name} readable by fmi3GetFloat64");
+        }
+        assert_eq!((api.fmi3GetEventIndicators)(c, z.as_mut_ptr(), 1), ERROR);
         let (mut e, mut t) = (fmi3True, fmi3True);
         assert_eq!(
             (api.fmi3CompletedIntegratorStep)(c, fmi3True, &mut e, &mut t),

@@ -278,6 +278,18 @@ impl FmiModel for Valve {
         Ok(())
     }
 
+    fn n_event_indicators(&self) -> usize {
+        model::N_EVENT_INDICATORS
+    }
+
+    /// [`model::event_indicators`] at the current state (any mode, like the
+    /// outputs: before initialisation those of the initial state).
+    fn event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
+        let (p, x, _) = self.current()?;
+        z.copy_from_slice(&model::event_indicators(&p, &x));
+        Ok(())
+    }
+
     /// The `nominal` attributes of modelDescription.xml (1e7 Pa, 1e-4 m, 1e-2 m/s).
     fn nominals(&self, nominal: &mut [f64]) -> Result<(), ModelError> {
         nominal.copy_from_slice(&me::nominals());

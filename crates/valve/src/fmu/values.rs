@@ -78,6 +78,10 @@ impl Valve {
                 let (p, x, u) = self.current()?;
                 Ok(model::derivatives(&p, &x, &u)[i])
             }
+            Bound::EventIndicator(i) => {
+                let (p, x, _) = self.current()?;
+                Ok(model::event_indicators(&p, &x)[i])
+            }
             Bound::Flag(_) => Err(ModelError::error(format!("`{}` cannot be read", v.name))),
         }
     }

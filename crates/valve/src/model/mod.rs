@@ -7,6 +7,7 @@
 //! seven states [`equations`] (continuity (1), (15), (17), motion (7), (19)).
 
 pub mod equations;
+pub mod events;
 mod first_set;
 pub mod flow;
 pub mod forces;
@@ -20,6 +21,7 @@ pub use equations::{
     derivatives, derivatives_generic, jacobian, jacobian_along, output_jacobian, outputs,
     outputs_generic, JacobianAlong, Jacobians, N_OUTPUTS,
 };
+pub use events::{event_indicators, N_EVENT_INDICATORS};
 pub use first_set::FIRST_SET;
 pub use params::{ParamError, ParamSpec, ParamValues, Params, PARAM_SPECS};
 pub use state::{
@@ -27,4 +29,4 @@ pub use state::{
     N_STATES, STATE_NAMES,
 };
 pub use steady::{steady_init, SteadyError};
-pub use variables::{FLAGS, P_SET_MAX, Q_SET_DEFAULT, Q_SET_MAX, RATED_PRESSURE, YO_DEFAULT, YO_MAX};
+pub use variables::{EVENT_INDICATOR_NAMES, FLAGS, P_SET_MAX, Q_SET_DEFAULT, Q_SET_MAX, RATED_PRESSURE, YO_DEFAULT, YO_MAX};

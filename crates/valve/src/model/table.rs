@@ -89,3 +89,17 @@ pub const FLAGS: [(&str, bool); 3] = [
     ("set_by_screw", false),
     ("realtime", false),
 ];
+
+/// The event indicators, in the order of [`super::events::event_indicators`]
+/// (local continuous Reals of the XML, in their own value-reference range).
+pub const EVENT_INDICATOR_NAMES: [&str; 9] = [
+    "ei_x_seat",
+    "ei_x_seat_force",
+    "ei_x_stroke",
+    "ei_x_stroke_force",
+    "ei_y_seat",
+    "ei_y_seat_force",
+    "ei_y_stroke",
+    "ei_y_stroke_force",
+    "ei_P1",
+];

@@ -3,6 +3,7 @@
 //! limit cases and finite differences (`cargo test -p valve --test model`).
 
 mod doc;
+mod events;
 mod flow;
 mod geometry;
 mod jacobian;
