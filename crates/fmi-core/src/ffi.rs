@@ -28,6 +28,7 @@ fn check<T>(p: *const T, n: usize, what: &str) -> Result<(), String> {
 /// # Safety
 /// If `p` passes the checks it must point to `n` readable `T` that stay valid
 /// and unchanged for `'a` (the FMI call's duration).
+#[inline]
 pub unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
     if n == 0 {
         return Ok(&[]);
@@ -41,6 +42,7 @@ pub unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T],
 /// # Safety
 /// If `p` passes the checks it must point to `n` writable `T`, not aliased,
 /// valid for `'a` (the FMI call's duration).
+#[inline]
 pub unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
     if n == 0 {
         return Ok(&mut []);

@@ -105,6 +105,7 @@ impl<S: Standard> Logger<S> {
 
     /// Would a debug message of `category` reach the host?
     #[must_use]
+    #[inline]
     pub fn enabled(&self, category: LogCategory) -> bool {
         self.callback.is_some() && self.enabled & category.bit() != 0
     }

@@ -75,10 +75,12 @@ impl Standard for Fmi2 {
         call.name()
     }
 
+    #[inline]
     fn interface(call: Call) -> Interface {
         call.interface()
     }
 
+    #[inline]
     fn allowed(call: Call, state: ModelState) -> bool {
         allowed(call, state)
     }

@@ -73,10 +73,12 @@ impl Standard for Fmi3 {
         call.name()
     }
 
+    #[inline]
     fn interface(call: Call) -> Interface {
         call.interface()
     }
 
+    #[inline]
     fn allowed(call: Call, state: ModelState) -> bool {
         allowed(call, state)
     }

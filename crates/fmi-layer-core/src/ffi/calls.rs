@@ -174,7 +174,7 @@ pub unsafe fn state_vector<I: Layer>(
     values: *mut f64,
     n: usize,
     names: (&str, &str),
-    get: fn(&CoreOf<I>, &mut [f64]) -> CallResult<StatusOf<I>>,
+    get: impl FnOnce(&CoreOf<I>, &mut [f64]) -> CallResult<StatusOf<I>>,
 ) -> StatusOf<I> {
     let (count, what) = names;
     unsafe {

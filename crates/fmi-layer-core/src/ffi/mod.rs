@@ -62,6 +62,7 @@ pub unsafe fn with<I: Layer>(
 }
 
 /// [`fmi_core::ffi::input`] with the layer's error.
+#[inline]
 pub unsafe fn input<'a, T, St: Status>(
     p: *const T,
     n: usize,
@@ -71,6 +72,7 @@ pub unsafe fn input<'a, T, St: Status>(
 }
 
 /// [`fmi_core::ffi::output`] with the layer's error.
+#[inline]
 pub unsafe fn output<'a, T, St: Status>(
     p: *mut T,
     n: usize,

@@ -22,10 +22,14 @@ pub fn run<I: Layer>(
 ) -> StatusOf<I> {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         let core = this.core();
-        core.log.debug(
-            LogCategory::All,
-            format_args!("{}({args})", I::Std::call_name(call)),
-        );
+        // The trace only when it reaches the host: not even the call's name is
+        // looked up otherwise (an importer's integrator makes millions of calls).
+        if core.log.enabled(LogCategory::All) {
+            core.log.debug(
+                LogCategory::All,
+                format_args!("{}({args})", I::Std::call_name(call)),
+            );
+        }
         core.check_allowed(call)?;
         f(this)
     }));
@@ -51,6 +55,7 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
     /// [`FmiModel::take_warning`]) is logged with `logStatusWarning` and makes
     /// the status Warning. While a step's callback runs, the model here is
     /// the stepped one's placeholder: its warnings wait until the step returns.
+    #[inline]
     pub fn warn_if_asked(&mut self, call: S::Call, status: S::Status) -> S::Status {
         if self.stepped.is_some() {
             return status;
@@ -90,6 +95,7 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
         S::Status::FATAL
     }
 
+    #[inline]
     fn check_allowed(&self, call: S::Call) -> CallResult<S::Status, ()> {
         match (S::interface(call), self.kind) {
             (Interface::Unsupported(why), _) => return Err(Failure::error(why)),

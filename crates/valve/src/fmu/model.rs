@@ -9,7 +9,7 @@ use super::me::{self, MeRun};
 use super::values::lookup;
 use super::valve::{InitialCache, Interface, Run, Valve, NO_SLOPE};
 use super::{adjoint, intermediate};
-use crate::model::{self, Inputs, ParamValues, State};
+use crate::model::{self, Inputs, ParamValues};
 use crate::simulator::ValveSim;
 use fmi_core::{FmiModel, IntermediateAccess, ModelError, Phase, StepControl, ValueReference};
 use fmi_md::vars::VarType;
@@ -261,7 +261,9 @@ impl FmiModel for Valve {
             )));
         }
         let m = self.me_run_mut()?;
-        m.x = State::from_column_slice(x);
+        m.x.as_mut_slice().copy_from_slice(x);
+        // The cavitation check (check_validity) reads the copies only when it has
+        // something to say: this is the importer's per-evaluation call.
         let (t, x, u) = (m.t, m.x, m.inputs);
         self.check_validity(t, &x, &u);
         Ok(())
@@ -272,9 +274,18 @@ impl FmiModel for Valve {
         Ok(())
     }
 
+    /// In a Model Exchange run straight from the run's parameters, states and
+    /// inputs (no copy of the parameters: this is the importer's right-hand side,
+    /// called once per evaluation); otherwise at [`Valve::current`].
     fn derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
-        let (p, x, u) = self.current()?;
-        dx.copy_from_slice(model::derivatives(&p, &x, &u).as_slice());
+        let d = match &self.run {
+            Run::ModelExchange(m) => model::derivatives(&m.params, &m.x, &m.inputs),
+            _ => {
+                let (p, x, u) = self.current()?;
+                model::derivatives(&p, &x, &u)
+            }
+        };
+        dx.copy_from_slice(d.as_slice());
         Ok(())
     }
 
@@ -285,8 +296,14 @@ impl FmiModel for Valve {
     /// [`model::event_indicators`] at the current state (any mode, like the
     /// outputs: before initialisation those of the initial state).
     fn event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
-        let (p, x, _) = self.current()?;
-        z.copy_from_slice(&model::event_indicators(&p, &x));
+        let e = match &self.run {
+            Run::ModelExchange(m) => model::event_indicators(&m.params, &m.x),
+            _ => {
+                let (p, x, _) = self.current()?;
+                model::event_indicators(&p, &x)
+            }
+        };
+        z.copy_from_slice(&e);
         Ok(())
     }
 

@@ -210,10 +210,20 @@ impl Valve {
 
     /// After a step or a new state: the first time a pressure is below
     /// [`P_VALID_MIN`], a warning naming it and the likely cause.
+    #[inline]
     pub(super) fn check_validity(&mut self, t: f64, x: &State, u: &Inputs) {
-        if self.cavitation_warned {
+        if self.cavitation_warned || !(x[0] < P_VALID_MIN || x[1] < P_VALID_MIN || x[2] < P_VALID_MIN)
+        {
             return;
         }
+        self.warn_cavitation(t, x, u);
+    }
+
+    /// The once-per-instance warning of [`Self::check_validity`] (a pressure
+    /// below vacuum, the warning not given yet).
+    #[cold]
+    #[inline(never)]
+    fn warn_cavitation(&mut self, t: f64, x: &State, u: &Inputs) {
         let names = ["P", "P1", "P2"];
         let Some(i) = (0..3).find(|&i| x[i] < P_VALID_MIN) else {
             return;
