@@ -278,14 +278,17 @@ impl FmiModel for Valve {
     /// inputs (no copy of the parameters: this is the importer's right-hand side,
     /// called once per evaluation); otherwise at [`Valve::current`].
     fn derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
-        let d = match &self.run {
-            Run::ModelExchange(m) => model::derivatives(&m.params, &m.x, &m.inputs),
-            _ => {
-                let (p, x, u) = self.current()?;
-                model::derivatives(&p, &x, &u)
-            }
-        };
-        dx.copy_from_slice(d.as_slice());
+        if let Run::ModelExchange(m) = &self.run {
+            // The equations inlined here (`derivatives_generic` is what
+            // `model::derivatives` runs: the same operations, the same bits),
+            // written straight into the importer's array.
+            let x: [f64; model::N_STATES] = std::array::from_fn(|i| m.x[i]);
+            let d = model::derivatives_generic(&m.params, &x, &m.inputs.to_array());
+            dx.copy_from_slice(&d);
+            return Ok(());
+        }
+        let (p, x, u) = self.current()?;
+        dx.copy_from_slice(model::derivatives(&p, &x, &u).as_slice());
         Ok(())
     }
 
