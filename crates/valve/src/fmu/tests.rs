@@ -376,6 +376,13 @@ fn start_values_are_readable_before_initialisation() {
                 let yo = v.get_real(info.vr).unwrap();
                 assert!((yo / model::YO_DEFAULT - 1.0).abs() < 1e-12, "yo = {yo}");
             }
+            (VarType::Real, Start::None) if info.causality == Causality::Local => {
+                // Event indicators: the model's at the rest state (xmax - x = xmax there).
+                let p = Params::default();
+                let z = model::event_indicators(&p, &model::rest_state(&Inputs::default()));
+                let k = model::EVENT_INDICATOR_NAMES.iter().position(|n| *n == info.name);
+                assert_eq!(v.get_real(info.vr).unwrap(), z[k.unwrap()], "{}", info.name);
+            }
             (VarType::Real, Start::None) => {
                 // Outputs: the initial state (rest at Pt = 0), all zero.
                 assert_eq!(v.get_real(info.vr).unwrap(), 0.0, "{}", info.name);

@@ -45,7 +45,7 @@ fn lower_contact(q: f64, v: f64, lo: f64, tau: f64) -> f64 {
 #[inline(always)]
 fn upper_contact(q: f64, v: f64, hi: f64, tau: f64) -> f64 {
     let d = hi - q;
-    d.max(d + tau * v)
+    d.max(d - tau * v)
 }
 
 /// The event indicators at the state `x`, in the order of
