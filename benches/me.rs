@@ -110,7 +110,8 @@ fn bench(c: &mut Criterion) {
 }
 
 /// The states at every accepted step of S1 (its inputs held over each 1 ms,
-/// rtol 1e-6, from rest), with at least this many in each regime.
+/// rtol 1e-6, from rest); how many in each regime is printed (S1 reaches no
+/// stroke stop: its stop regimes are the seats').
 fn s1_states() -> Vec<[f64; NX]> {
     use valve::scenario::{s1_inputs, S1_END};
     use valve::simulator::ValveSim;
@@ -124,19 +125,20 @@ fn s1_states() -> Vec<[f64; NX]> {
         sim.advance_to_with(t + 1e-3, |_, x| xs.push(std::array::from_fn(|i| x[i])))
             .unwrap();
     }
-    let (seated, stop, open) = xs.iter().fold((0, 0, 0), |(s, st, o), x: &[f64; NX]| {
-        let (xp, y) = (x[model::idx::X], x[model::idx::Y]);
-        if xp < 0.0 && y < 0.0 {
-            (s + 1, st, o)
-        } else if xp > p.xmax || y > p.ymax {
-            (s, st + 1, o)
-        } else {
-            (s, st, o + 1)
-        }
-    });
+    let count = |f: &dyn Fn(f64, f64) -> bool| {
+        xs.iter()
+            .filter(|x: &&[f64; NX]| f(x[model::idx::X], x[model::idx::Y]))
+            .count()
+    };
     eprintln!(
-        "S1: {} states (both stages seated {seated}, a stage beyond its stroke {stop}, other {open})",
-        xs.len()
+        "S1: {} states: main piston on its seat {}, open {}, on its stroke stop {}; pilot on its seat {}, open {}, on its stroke stop {}",
+        xs.len(),
+        count(&|x, _| x < 0.0),
+        count(&|x, _| (0.0..=p.xmax).contains(&x)),
+        count(&|x, _| x > p.xmax),
+        count(&|_, y| y < 0.0),
+        count(&|_, y| (0.0..=p.ymax).contains(&y)),
+        count(&|_, y| y > p.ymax),
     );
     xs
 }

@@ -105,7 +105,13 @@ def test_capability_flags():
         assert e.get("providesDirectionalDerivatives") == "true", tag
         assert e.get("providesAdjointDerivatives") == "true", tag
     assert not me.needsCompletedIntegratorStep
-    assert md3.numberOfContinuousStates == 7 and md3.numberOfEventIndicators == 0
+    # fmpy counts the <EventIndicator> elements; they name the ei_* Float64 variables, in order.
+    from test_model_exchange import EVENT_INDICATORS
+
+    assert md3.numberOfContinuousStates == 7 and md3.numberOfEventIndicators == len(EVENT_INDICATORS)
+    vr_name = {v.valueReference: v.name for v in md3.modelVariables}
+    indicators = [int(e.get("valueReference")) for e in root.find("ModelStructure").findall("EventIndicator")]
+    assert [vr_name[vr] for vr in indicators] == EVENT_INDICATORS
     assert float(md3.defaultExperiment.stopTime) == 0.5
     assert float(md3.defaultExperiment.tolerance) == 1e-6
     assert util.ROOT.joinpath("modelDescription", "modelDescription.xml").is_file()

@@ -19,6 +19,8 @@ STATES = ["P", "P1", "P2", "x", "vx", "y", "vy"]
 DERS = [f"der({s})" for s in STATES]
 INPUTS = ["av", "Qp", "Pt"]
 FLOWS = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"]
+EVENT_INDICATORS = ["ei_x_seat", "ei_x_seat_force", "ei_x_stroke", "ei_x_stroke_force", "ei_y_seat",
+                    "ei_y_seat_force", "ei_y_stroke", "ei_y_stroke_force", "ei_P1"]
 XMAX, YMAX = 2.5e-3, 1e-3  # strokes of the main stage and the pilot [m] (docs/defaults.md)
 
 
@@ -89,7 +91,11 @@ def test_model_description_declares_model_exchange(md):
     assert [d.variable.derivative.name for d in md.derivatives] == STATES
     nominal = {v.name: float(v.nominal) for v in md.modelVariables if v.name in STATES}
     assert nominal == {"P": 1e7, "P1": 1e7, "P2": 1e7, "x": 1e-4, "vx": 1e-2, "y": 1e-4, "vy": 1e-2}
-    assert md.numberOfEventIndicators == 0
+    # The event indicators: local continuous Reals, in the order of fmi2GetEventIndicators.
+    assert md.numberOfEventIndicators == len(EVENT_INDICATORS)
+    ind = [v for v in md.modelVariables if v.causality == "local" and v.derivative is None]
+    assert [v.name for v in ind] == EVENT_INDICATORS
+    assert all(v.variability == "continuous" and 350 <= v.valueReference < 400 for v in ind)
 
 
 def on_grid(r):
