@@ -12,8 +12,9 @@
     Real 100-199   inputs av Qp Pt
     Real 200-299   parameters, in docs/model.md section 8 table order (200 rho ... 238 zc),
                    then those appended later (239 p_set ... 242 s1)
-    Real 300-399   locals: the state derivatives der(P) ... der(vy) 300-306, der(z) 307
+    Real 300-349   locals: the state derivatives der(P) ... der(vy) 300-306, der(z) 307
                    (Model Exchange); 310 the state z (no output)
+    Real 350-399   the event indicators (locals, Model Exchange: zero where the equations kink)
     Boolean 400-   steady_init
   ScalarVariable indices (ModelStructure) are positions in ModelVariables: new variables
   are appended at the end so that existing indices never change.
@@ -29,7 +30,7 @@
   license="MIT OR Apache-2.0"
   generationTool="pilot_valve fmu-packaging"
   variableNamingConvention="flat"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="9">
 
   <ModelExchange
     modelIdentifier="pilot_valve"
@@ -559,6 +560,54 @@
     <ScalarVariable name="y_lift" valueReference="18" causality="output" variability="continuous" initial="calculated"
       description="Pilot opening min(max(y, 0), ymax): the lift that sets the pilot flow area, 0 on the seat (the state y is negative there by the seat's elastic penetration)">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- Event indicators (Model Exchange), in the order of fmi2GetEventIndicators: continuous
+         functions of the state whose zeros are the kinks and jumps of the right-hand side
+         (crates/valve/src/model/events.rs). Negative is the contact side. -->
+    <!-- index 75 -->
+    <ScalarVariable name="ei_x_seat" valueReference="350" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: the piston lift x; zero where the piston meets its seat (the seat stop begins, the clamp of the main area as(x) kinks), (7), (22)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="ei_x_seat_force" valueReference="351" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: max(x, x + vx cx/kc); negative exactly where the seat stop max(0, -kc x - cx vx) pushes, zero where that force kinks in contact or contact begins, (7)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="ei_x_stroke" valueReference="352" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: xmax - x; zero where the piston reaches its stroke stop (the clamp of as(x) kinks), (7), (22)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="ei_x_stroke_force" valueReference="353" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: max(xmax - x, xmax - x - vx cx/kc); negative exactly where the stroke stop min(0, -kc (x - xmax) - cx vx) pushes, (7)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="ei_y_seat" valueReference="354" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: the poppet lift y; zero where the poppet meets its seat (the seat stop begins, the clamps of app(y) and aP(y) kink), (19), (22), (23)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="ei_y_seat_force" valueReference="355" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: max(y, y + vy cyc/kc); negative exactly where the seat stop max(0, -kc y - cyc vy) pushes, (19)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="ei_y_stroke" valueReference="356" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: ymax - y; zero where the poppet reaches its stroke stop (the clamps of app(y) and aP(y) kink), (19), (22), (23)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="ei_y_stroke_force" valueReference="357" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: max(ymax - y, ymax - y - vy cyc/kc); negative exactly where the stroke stop min(0, -kc (y - ymax) - cyc vy) pushes, (19)">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="ei_P1" valueReference="358" causality="local" variability="continuous" initial="calculated"
+      description="Event indicator: the first cavity pressure P1; zero at the kink of the friction's fc max(P1, 0), (14)">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
   </ModelVariables>
 

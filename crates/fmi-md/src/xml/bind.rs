@@ -115,7 +115,7 @@ pub(crate) fn bind(
                     Bound::Flag(i)
                 })
             }
-            "local" if real && v.derivative.is_none() && !d.outputs.contains(&n) => {
+            "local" if real && v.derivative.is_none() && d.states.contains(&n) && !d.outputs.contains(&n) => {
                 position(d.states.iter().copied(), n).map(|i| {
                     if v.variability != "continuous" {
                         c.bad(format!("local state `{n}` must be continuous"));
@@ -128,6 +128,7 @@ pub(crate) fn bind(
                 .and_then(|s| s.strip_suffix(')'))
                 .and_then(|s| position(d.states.iter().copied(), s))
                 .map(Bound::Derivative),
+            "local" if real => position(d.event_indicators.iter().copied(), n).map(Bound::EventIndicator),
             _ => None,
         };
         match bound {
@@ -137,13 +138,14 @@ pub(crate) fn bind(
             }
             None => {
                 c.bad(format!(
-                    "variable `{n}` ({:?} {}) is not declared by the model's code: not one of its parameters {:?}, inputs {:?}, outputs {:?}, Boolean flags {:?}, or der(<state>) of its states {:?}",
+                    "variable `{n}` ({:?} {}) is not declared by the model's code: not one of its parameters {:?}, inputs {:?}, outputs {:?}, Boolean flags {:?}, event indicators {:?}, or der(<state>) of its states {:?}",
                     v.ty,
                     v.causality,
                     d.params.iter().map(|r| r.name).collect::<Vec<_>>(),
                     d.inputs.iter().map(|r| r.name).collect::<Vec<_>>(),
                     d.outputs,
                     d.flags.iter().map(|f| f.0).collect::<Vec<_>>(),
+                    d.event_indicators,
                     d.states,
                 ));
                 // A placeholder; the build fails anyway.
@@ -157,7 +159,8 @@ pub(crate) fn bind(
         .map(|r| r.name)
         .chain(d.inputs.iter().map(|r| r.name))
         .chain(d.outputs.iter().copied())
-        .chain(d.flags.iter().map(|f| f.0));
+        .chain(d.flags.iter().map(|f| f.0))
+        .chain(d.event_indicators.iter().copied());
     for n in declared {
         if !seen.contains(n) {
             c.bad(format!(
@@ -171,6 +174,18 @@ pub(crate) fn bind(
                 "state `{s}` (declared by the model's code) is neither an output nor a local variable in the XML"
             ));
         }
+    }
+    // The indicator vector is in the XML's order of the indicators: it must be the model's.
+    let order: Vec<&str> = vars
+        .iter()
+        .filter(|v| super::check::is_event_indicator(v))
+        .map(|v| v.name.as_str())
+        .collect();
+    if order != d.event_indicators {
+        c.bad(format!(
+            "the XML's event indicators are {order:?}, the model's are {:?} (same names, same order)",
+            d.event_indicators
+        ));
     }
     if model_exchange {
         // The state vector is in the order of the derivatives in ModelVariables

@@ -226,6 +226,7 @@ pub fn generate(c: &Checked, xml_path: &str) -> String {
             Bound::Derivative(i) => format!("Bound::Derivative({i})"),
             Bound::State(i) => format!("Bound::State({i})"),
             Bound::Flag(i) => format!("Bound::Flag({i})"),
+            Bound::EventIndicator(i) => format!("Bound::EventIndicator({i})"),
         };
         writeln!(w, "        {} => Some({b}),", v.vr).unwrap();
     }

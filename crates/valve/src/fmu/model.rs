@@ -9,7 +9,7 @@ use super::me::{self, MeRun};
 use super::values::lookup;
 use super::valve::{InitialCache, Interface, Run, Valve, NO_SLOPE};
 use super::{adjoint, intermediate};
-use crate::model::{self, Inputs, ParamValues, State};
+use crate::model::{self, Inputs, ParamValues};
 use crate::simulator::ValveSim;
 use fmi_core::{FmiModel, IntermediateAccess, ModelError, Phase, StepControl, ValueReference};
 use fmi_md::vars::VarType;
@@ -261,7 +261,9 @@ impl FmiModel for Valve {
             )));
         }
         let m = self.me_run_mut()?;
-        m.x = State::from_column_slice(x);
+        m.x.as_mut_slice().copy_from_slice(x);
+        // The cavitation check (check_validity) reads the copies only when it has
+        // something to say: this is the importer's per-evaluation call.
         let (t, x, u) = (m.t, m.x, m.inputs);
         self.check_validity(t, &x, &u);
         Ok(())
@@ -272,9 +274,39 @@ impl FmiModel for Valve {
         Ok(())
     }
 
+    /// In a Model Exchange run straight from the run's parameters, states and
+    /// inputs (no copy of the parameters: this is the importer's right-hand side,
+    /// called once per evaluation); otherwise at [`Valve::current`].
     fn derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
+        if let Run::ModelExchange(m) = &self.run {
+            // The equations inlined here (`derivatives_generic` is what
+            // `model::derivatives` runs: the same operations, the same bits),
+            // written straight into the importer's array.
+            let x: [f64; model::N_STATES] = std::array::from_fn(|i| m.x[i]);
+            let d = model::derivatives_generic(&m.params, &x, &m.inputs.to_array());
+            dx.copy_from_slice(&d);
+            return Ok(());
+        }
         let (p, x, u) = self.current()?;
         dx.copy_from_slice(model::derivatives(&p, &x, &u).as_slice());
+        Ok(())
+    }
+
+    fn n_event_indicators(&self) -> usize {
+        model::N_EVENT_INDICATORS
+    }
+
+    /// [`model::event_indicators`] at the current state (any mode, like the
+    /// outputs: before initialisation those of the initial state).
+    fn event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
+        let e = match &self.run {
+            Run::ModelExchange(m) => model::event_indicators(&m.params, &m.x),
+            _ => {
+                let (p, x, _) = self.current()?;
+                model::event_indicators(&p, &x)
+            }
+        };
+        z.copy_from_slice(&e);
         Ok(())
     }
 
