@@ -855,7 +855,7 @@ pub fn check(
     }
     if event_indicators.len() != number_of_event_indicators {
         c.bad(format!(
-            "numberOfEventIndicators=\"{number_of_event_indicators}\", but the XML has {} event indicators (local Reals that are not derivatives)",
+            "numberOfEventIndicators=\"{number_of_event_indicators}\", but the XML has {} event indicators (local Reals that are not derivatives, value references 350-399)",
             event_indicators.len()
         ));
     }

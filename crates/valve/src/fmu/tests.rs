@@ -398,7 +398,10 @@ fn start_values_are_readable_before_initialisation() {
                 let yo = v.get_real(info.vr).unwrap();
                 assert!((yo / model::YO_DEFAULT - 1.0).abs() < 1e-12, "yo = {yo}");
             }
-            (VarType::Real, Start::None) if info.causality == Causality::Local => {
+            (VarType::Real, Start::None)
+                if info.causality == Causality::Local
+                    && model::EVENT_INDICATOR_NAMES.contains(&info.name) =>
+            {
                 // Event indicators: the model's at the rest state (xmax - x = xmax there).
                 let p = Params::default();
                 let z = model::event_indicators(&p, &model::rest_state(&Inputs::default()));

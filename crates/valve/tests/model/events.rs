@@ -88,10 +88,12 @@ fn each_indicator_is_zero_where_the_right_hand_side_kinks() {
         ("ei_y_stroke", state(x_in, 0.0, ymax, -0.01), unit(idx::Y), 1e-6, 1e-10),
         ("ei_y_stroke", state(x_in, 0.0, ymax, 0.01), unit(idx::Y), 1e-6, 1e-10),
         ("ei_y_stroke_force", state(x_in, 0.0, ymax + 1e-6, -0.1), unit(idx::VY), 0.05, 1e-6),
-        // P1 across 0 with the piston moving (friction fc max(P1, 0) tanh(vx / vs))
+        // P1 across 0 with the piston sliding (the friction fc max(P1, 0) z / delta, z at
+        // the end of its band)
         ("ei_P1", {
             let mut s = state(x_in, 1e-3, y_in, 0.0);
             s[idx::P1] = 0.0;
+            s[idx::Z] = p.delta;
             s
         }, unit(idx::P1), 1e3, 100.0),
     ];
