@@ -237,7 +237,10 @@ def test_p_set_changed_during_a_run(unzipdir, md, kind, before, after):
     """Relieving 30 L/min at one set pressure, p_set is changed between two steps: yo becomes
     at once the fresh run's, and P enters the 2 % band around a fresh run's relief pressure at
     the new p_set within 30 ms (the settling window of docs/model.md section 10, T5) and stays
-    there, and is the fresh run's within 0.01 bar (mean over 50 ms) 0.35 s after the change."""
+    there; 0.35 s after the change it rests within the friction band of the fresh run (the
+    piston's Coulomb friction holds it where its motion stopped: a valve arriving from another
+    setting rests elsewhere in the band than one loaded from rest), the band being the data
+    sheet's rising minus falling steady state at 30 L/min."""
     t, P, p_fresh, (yo_b, yo_a, yo_f) = run_changed(MAKERS[kind](unzipdir, md), before, after)
     settle = t_in_band(t, P, p_fresh) - 0.3
     end = P[-500:].mean()
@@ -246,7 +249,11 @@ def test_p_set_changed_during_a_run(unzipdir, md, kind, before, after):
           f"{end / BAR:.4f} bar, fresh {p_fresh / BAR:.4f} bar")
     assert abs(yo_a - yo_f) <= 1e-12, (yo_a, yo_f)
     assert settle <= 0.030, settle
-    assert abs(end - p_fresh) <= 0.01 * BAR, (end / BAR, p_fresh / BAR)
+    band = friction_band(after, 30.0)
+    assert abs(end - p_fresh) <= band, (end / BAR, p_fresh / BAR, band / BAR)
+
+
+friction_band = util.friction_band
 
 
 class ME2:
@@ -272,7 +279,7 @@ class ME2:
         self.fmu.exitInitializationMode()
         self._event_iteration()
         self.fmu.enterContinuousTimeMode()
-        self.n = 7
+        self.n = md.numberOfContinuousStates
         self.t = 0.0
         self.x = self._states()
         nom = (ctypes.c_double * self.n)()
@@ -354,7 +361,9 @@ def test_model_exchange_takes_p_set_in_event_mode(unzipdir, md):
     print(f"ME: in the 2 % band {settle * 1e3:.2f} ms after the change; P(0.37 s) {P[-1] / BAR:.4f} bar, "
           f"steady state at 200 bar {p_fresh / BAR:.4f} bar")
     assert settle <= 0.030, settle
-    assert abs(P[-1] - p_fresh) <= 0.01 * BAR, (P[-1] / BAR, p_fresh / BAR)
+    # Within the friction band of the steady state (a valve arriving from 100 bar rests where
+    # its friction holds it, not on the rising branch's equilibrium).
+    assert abs(P[-1] - p_fresh) <= friction_band(200 * BAR, 30.0), (P[-1] / BAR, p_fresh / BAR)
 
 
 # ------------------------------------------------------------------ the screw route
@@ -721,18 +730,8 @@ def datasheet():
     return rows
 
 
-# Measured with today's friction law (Fc tanh(vx / vs)): the slow ramp reads P at Q_set below
-# p_set by about half the data sheet's hysteresis there, the friction-free middle of the band.
-FRICTION_CREEP = ("the main piston creeps under Fc tanh(vx/vs) (vx ~ 1e-6 m/s, friction ~1 % of Fc), so the "
-                  "slow ramp reads the friction-free middle of the hysteresis band, not the rising branch; "
-                  "measured P(Q_set) - p_set = {} bar (half the data sheet's rising - falling band there: {} bar)")
-XFAIL = {
-    50: FRICTION_CREEP.format("-0.12", "0.12"),
-    100: FRICTION_CREEP.format("-0.26", "0.26"),
-    200: FRICTION_CREEP.format("-0.56", "0.57"),
-}
-SETTING_PARAMS = [pytest.param(s, marks=pytest.mark.xfail(strict=True, reason=XFAIL[s])) if s in XFAIL
-                  else s for s in util.SETTINGS_BAR]
+# The data sheet's set pressures.
+SETTING_PARAMS = util.SETTINGS_BAR
 
 
 @pytest.mark.parametrize("setting", SETTING_PARAMS)

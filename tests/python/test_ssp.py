@@ -223,10 +223,14 @@ def jacobis(ssp, step, set_yo, tmp_path_factory):
             for s in SETTINGS}
 
 
-def within_bound(ref, co, h):
-    """co on the reference grid within the coupling bound for step h; the ratios to it."""
+def within_bound(ref, co, h, setting=None):
+    """co on the reference grid within the coupling bound for step h; the ratios to it. For P
+    the bound adds the friction band at the pump's ~29 L/min (the data sheet's rising minus
+    falling steady state): the exchange's error moves the main piston's path, and its Coulomb
+    friction then holds it at another point of the band than the monolithic run's."""
     n = len(co)
     eP, eQ, bP, bQ = compare(ref[:n], co, skip_first=True, h=h)
+    bP += util.friction_band((setting or 100) * util.BAR, 29.0)
     assert eP < bP and eQ < bQ, (eP / bP, eQ / bQ)
     return eP / bP, eQ / bQ
 
@@ -237,7 +241,7 @@ def test_libcosim_runs_the_archive_and_the_folder_to_the_reference(ssp, unpacked
     a = run_libcosim(ssp, stop, h, step[1])
     f = run_libcosim(unpacked, stop, h, step[1])
     assert np.array_equal(a["P"][1:], f["P"][1:])
-    within_bound(refs[None], a, h)
+    within_bound(refs[None], a, h, None)
 
 
 @pytest.mark.parametrize("setting", SETTINGS)
@@ -261,7 +265,7 @@ def test_libcosim_runs_each_setting_to_the_reference(ssp, unpacked, refs, jacobi
           f"m3/s; P(0.5 s) = {p_end / 1e5:.4f} bar")
     assert dP.max() < 1e-6 * np.max(np.abs(jac["P"])), dP.max()
     assert dQ.max() < 1e-6 * np.max(np.abs(jac["Q"])), dQ.max()
-    rP, rQ = within_bound(refs[setting], co, h)
+    rP, rQ = within_bound(refs[setting], co, h, setting)
     print(f"{setting} bar: against the reference max |dP| = {rP:.2f} of the bound, max |dQ| = {rQ:.2f}")
     assert setting * 1e5 < p_end < 1.25 * setting * 1e5
 
@@ -273,7 +277,7 @@ def test_fmpy_simulate_ssp_runs_it_to_the_reference(ssp, refs, step, variant):
     r = ssp_fmpy.simulate(ssp, name)[::every]
     co = np.zeros(len(r), dtype=[("time", float), ("P", float), ("Q", float)])
     co["time"], co["P"], co["Q"] = r["time"], r["valve.P"], r["pump.Q"]
-    within_bound(refs[variant], co, h)
+    within_bound(refs[variant], co, h, variant)
 
 
 def rewrite_ssd(ssp, tmp_path, edit, name="SystemStructure.ssd"):

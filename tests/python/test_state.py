@@ -88,7 +88,9 @@ def test_p_set_tuned_during_run_moves_the_relief_pressure(unzipdir, md):
     assert abs(p_100 - util.S1_P_SS) <= 0.005 * util.S1_P_SS
     # the same solve of the static equations (P_TOL 1e-3 Pa over ky / aP0 = 3.7e9 Pa/m: 3e-13 m)
     assert abs(yo_tuned - yo_fresh) <= 1e-12, (yo_tuned, yo_fresh)
-    assert abs(p_tuned - p_fresh) <= 0.01 * BAR
+    # Within the friction band at 200 bar, 30 L/min (the data sheet's rising minus falling
+    # steady state): the piston rests where its friction holds it, which depends on how it came.
+    assert abs(p_tuned - p_fresh) <= util.friction_band(200 * BAR, 30.0), (p_tuned / BAR, p_fresh / BAR)
     assert abs((p_tuned - p_100) - (p_200 - util.P_SET)) <= 0.05 * (p_200 - util.P_SET)
     assert 0.8 * d_balance <= yo_tuned - yo_100 <= 1.2 * d_balance
     for lo, hi in [(lo1, hi1), (lo_t, hi_t), (lo_f, hi_f)]:

@@ -485,3 +485,16 @@ def fmt_bar(p):
 
 def isclose_rel(a, b, rel):
     return math.isclose(a, b, rel_tol=rel)
+
+
+def friction_band(p_set, q_lpm):
+    """The data sheet's rising minus falling steady P [Pa] at q_lpm [L/min] for p_set [Pa]:
+    the band in which the main piston's Coulomb friction holds a resting valve."""
+    import csv
+
+    rows = {}
+    with open(ROOT / "target" / "fmu" / "datasheet" / "pq_curves.csv") as fh:
+        for row in csv.DictReader(fh):
+            if abs(float(row["setting_bar"]) - p_set / BAR) < 1e-9 and abs(float(row["Qp_L_min"]) - q_lpm) < 1e-9:
+                rows[row["branch"]] = float(row["P_bar"]) * BAR
+    return rows["rising"] - rows["falling"]
