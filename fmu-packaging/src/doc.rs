@@ -17,14 +17,19 @@ pub enum Scenario {
     Missing(String),
 }
 
+/// A variable's unit cell: the unit, and the display unit where it differs.
+pub(crate) fn unit_cell(v: &Variable) -> String {
+    if v.display_unit.is_empty() || v.display_unit == v.unit {
+        escape(&v.unit)
+    } else {
+        format!("{} (display {})", escape(&v.unit), escape(&v.display_unit))
+    }
+}
+
 fn variable_rows(vars: &[&Variable], with_variability: bool) -> String {
     let mut s = String::new();
     for v in vars {
-        let unit = if v.display_unit.is_empty() || v.display_unit == v.unit {
-            escape(&v.unit)
-        } else {
-            format!("{} (display {})", escape(&v.unit), escape(&v.display_unit))
-        };
+        let unit = unit_cell(v);
         let _ = write!(
             s,
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td>",

@@ -29,11 +29,7 @@ stiff integrator; any communication step) and Model Exchange in one binary.</p>
 fn port_rows(vars: &[&Variable]) -> String {
     let mut s = String::new();
     for v in vars {
-        let unit = if v.display_unit.is_empty() || v.display_unit == v.unit {
-            escape(&v.unit)
-        } else {
-            format!("{} (display {})", escape(&v.unit), escape(&v.display_unit))
-        };
+        let unit = crate::doc::unit_cell(v);
         let _ = writeln!(
             s,
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td></tr>",

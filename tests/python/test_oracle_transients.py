@@ -128,3 +128,35 @@ def test_oracle_is_converged(oracle, case):
     d = np.abs(oracle(case, S1_AV) - oracle(case, S1_AV, rtol=RTOL / 10)).max()
     print(f"S1 {case}, Radau rtol {RTOL:g} vs {RTOL / 10:g}: {d / BAR:.2e} bar")
     assert d <= TOL / 20
+
+
+# Corners every other transient test leaves out: the tank not at 0, angles other than the
+# defaults, and a main stage driven into its stroke stop. S1 through the FMU (its yo solved from
+# the default p_set for those parameters, read back) against the oracle at that yo.
+OFF_CORNER = {
+    "tank at 5 bar": ({}, 5e5),
+    "seat angles 40 and 35 deg": ({"alpha": np.radians(40.0), "beta": np.radians(35.0)}, 0.0),
+    "main stage on its stroke stop": ({"xmax": 0.1e-3}, 0.0),
+}
+
+
+@pytest.mark.parametrize("name", list(OFF_CORNER))
+def test_s1_off_the_default_corners_follows_the_oracle(unzipdir, md, name):
+    from fmpy import simulate_fmu
+
+    params, pt = OFF_CORNER[name]
+    yo = util.solved_yo(unzipdir, md, **params)
+    sig = util.s1_input()
+    sig["Pt"] = pt
+    r = simulate_fmu(unzipdir, model_description=md, start_time=0.0, stop_time=util.T_END,
+                     output_interval=1e-3, input=sig, set_input_derivatives=True,
+                     start_values=params, output=PRESSURES + ["x"])
+    got = np.array([r[n] for n in PRESSURES])
+    p = Params.from_model_description(md, **{**params, "yo": yo})
+    ref, _ = integrate.run(p, S1_AV, util.QP, pt, GRID, rtol=RTOL)
+    if "xmax" in params:
+        print(f"{name}: largest x {r['x'].max() * 1e3:.4f} mm against xmax {params['xmax'] * 1e3} mm")
+        assert r["x"].max() > params["xmax"], "the main stage does not reach its stroke stop"
+    if pt:
+        assert got[0, 0] == pytest.approx(pt), "the rest state is at the tank pressure"
+    compare(f"S1 {name}", got, ref[:3])
