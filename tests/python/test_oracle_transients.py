@@ -105,7 +105,7 @@ def compare(name, got, ref):
     d = np.abs(got - ref)
     for j, n in enumerate(PRESSURES):
         i = int(np.argmax(d[j]))
-        print(f"{name}: max |d{n}| = {d[j, i] / BAR:.2e} bar at t = {GRID[i]:.3f} s "
+        print(f"{name}: max |d{n}| = {d[j, i] / BAR:.2e} bar at t = {i * 1e-3:.3f} s "
               f"(FMU {got[j, i] / BAR:.4f}, oracle {ref[j, i] / BAR:.4f} bar)")
     assert np.all(np.isfinite(got)) and np.all(np.isfinite(ref))
     assert d.max() <= TOL, f"{name}: {d.max() / BAR:.4f} bar > {TOL / BAR} bar"
@@ -140,6 +140,12 @@ OFF_CORNER = {
 }
 
 
+# S1 to 0.5 s: the closure, the peak and the relief (the reopening repeats the defaults' case).
+T_OFF = 0.5
+GRID_OFF = GRID[GRID <= T_OFF + 1e-12]
+S1_AV_OFF = [(t, a) for t, a in S1_AV if t < T_OFF] + [(T_OFF, 0.0)]
+
+
 @pytest.mark.parametrize("name", list(OFF_CORNER))
 def test_s1_off_the_default_corners_follows_the_oracle(unzipdir, md, name):
     from fmpy import simulate_fmu
@@ -148,12 +154,12 @@ def test_s1_off_the_default_corners_follows_the_oracle(unzipdir, md, name):
     yo = util.solved_yo(unzipdir, md, **params)
     sig = util.s1_input()
     sig["Pt"] = pt
-    r = simulate_fmu(unzipdir, model_description=md, start_time=0.0, stop_time=util.T_END,
+    r = simulate_fmu(unzipdir, model_description=md, start_time=0.0, stop_time=T_OFF,
                      output_interval=1e-3, input=sig, set_input_derivatives=True,
                      start_values=params, output=PRESSURES + ["x"])
     got = np.array([r[n] for n in PRESSURES])
     p = Params.from_model_description(md, **{**params, "yo": yo})
-    ref, _ = integrate.run(p, S1_AV, util.QP, pt, GRID, rtol=RTOL)
+    ref, _ = integrate.run(p, S1_AV_OFF, util.QP, pt, GRID_OFF, rtol=RTOL)
     if "xmax" in params:
         print(f"{name}: largest x {r['x'].max() * 1e3:.4f} mm against xmax {params['xmax'] * 1e3} mm")
         assert r["x"].max() > params["xmax"], "the main stage does not reach its stroke stop"
