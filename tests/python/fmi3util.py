@@ -20,6 +20,8 @@ OUTPUT_STATES = STATES[:7]
 DERS = [f"der({s})" for s in STATES]
 INPUTS = ["av", "Qp", "Pt"]
 FLOWS = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv"]
+# the openings a user reads (0 at rest)
+LIFTS = ["x_lift", "y_lift"]
 
 
 def require():

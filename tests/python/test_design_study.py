@@ -181,15 +181,15 @@ def test_a_study_speaks_p_set_and_the_screw(fmu_path):
 def engines(fmu_path):
     """The same plan through both engines: the defaults (p_set = 100 bar), two designs moved out
     of the defaults' windows of docs/defaults.md so that the pilot chatters (the added pilot
-    damping cy below its window, 10 N s/m, where the pilot mode is unstable; the orifice pair
+    damping cy below its window, 5 N s/m, where the pilot mode is unstable; the orifice pair
     with d1 above its window and a narrow d2, 1.1 and 0.8 mm, which leaves the pilot mode poorly
     damped), a rejected parameter, and the first chattering design set by p_set. A valve whose
     steady state at Q_set is unstable has no set pressure (it chatters there): the FMU refuses
     that p_set at initialisation, so the chattering designs keep the defaults' precompression
     by the screw route (yo_screw's start value is the default p_set's yo)."""
     yo = yo_screw_start(fmu_path)
-    plan = [{"p_set": util.P_SET}, {"cy": 10.0, **util.screw(yo)},
-            {"d1": 1.1e-3, "d2": 0.8e-3, **util.screw(yo)}, {"cy": -5.0}, {"cy": 10.0}]
+    plan = [{"p_set": util.P_SET}, {"cy": 5.0, **util.screw(yo)},
+            {"d1": 1.1e-3, "d2": 0.8e-3, **util.screw(yo)}, {"cy": -5.0}, {"cy": 5.0}]
     fast = design_study.sweep(plan, fmu=fmu_path, n_workers=2, progress=False, engine="fast")
     ref = design_study.sweep(plan, fmu=fmu_path, n_workers=2, progress=False, engine="fmpy")
     return plan, fast, ref

@@ -78,7 +78,8 @@ def test_variables_are_the_fmi2_editions_field_by_field(md):
                if e.get("intermediateUpdate") == "true"}
     intermediate = {n for n, a in v2.items() if a.type == "Real" and a.variability == "continuous"
                     and a.causality in ("input", "output")}
-    assert flagged == intermediate == set(fmi3util.OUTPUT_STATES + fmi3util.FLOWS + fmi3util.INPUTS)
+    assert flagged == intermediate == set(
+        fmi3util.OUTPUT_STATES + fmi3util.FLOWS + fmi3util.LIFTS + fmi3util.INPUTS)
     assert [u.variable.name for u in md3.outputs] == [u.variable.name for u in md.outputs]
     assert [d.variable.name for d in md3.derivatives] == fmi3util.DERS
     for a, b in zip(md.outputs + md.derivatives, md3.outputs + md3.derivatives):

@@ -100,7 +100,10 @@ def test_s1_agrees_with_rust_scenario(which, request, rust_s1):
 def test_s1_hold_cost(s1_hold_1ms, s1_ramp_1ms):
     """Without input derivatives fmpy holds av over each 1 ms step: the closure comes h/2 late
     on average (docs/model.md section 9). Measured here: max |dP| against the ramp run on the same
-    grid. It must be large near the closure (tens of bar expected) and nil once settled."""
+    grid. It must be large near the closure (tens of bar expected) and, once settled, no more
+    than the friction band at 30 L/min: the two runs' pistons stop where their Coulomb friction
+    holds them, which the different closure moves (a friction-free valve would settle to the
+    same point)."""
     hold, ramp = s1_hold_1ms, s1_ramp_1ms
     t = ramp["time"]
     assert np.array_equal(t, hold["time"])
@@ -113,4 +116,6 @@ def test_s1_hold_cost(s1_hold_1ms, s1_ramp_1ms):
     assert dP[j] > 5 * BAR, "a 1 ms hold should visibly delay the closure"
     assert 0.1 <= t[j] <= 0.13, t[j]
     settled = (t > 0.3) & (t < 1.0)
-    assert dP[settled].max() < 0.01 * BAR
+    assert dP[settled].max() <= util.friction_band(util.P_SET, 30.0)
+    # and it holds still there: the difference changes by less than 0.01 bar once settled
+    assert np.ptp(dP[settled]) < 0.01 * BAR

@@ -8,11 +8,11 @@ use super::fit::{
 };
 use super::space::{self, Axis};
 use super::ssv;
-use crate::datasheet::characteristic::{characteristic, Characteristic};
+use crate::datasheet::characteristic::{characteristic_by, Characteristic};
 use crate::datasheet::dynamics::{transient, Scenario, Transient};
 use crate::datasheet::search::Rng;
 use crate::datasheet::set_pressure;
-use crate::datasheet::stability::{row, StabilityPoint};
+use crate::datasheet::stability::{row_by, StabilityPoint};
 use crate::datasheet::targets::{self, RANGES, ZETA_MIN};
 use crate::datasheet::{Branch, BAR, LPM};
 use crate::model::{idx, ParamValues, Params, PARAM_SPECS};
@@ -305,16 +305,17 @@ fn setting_sheet(v: &ParamValues, p_set: f64, yo: f64) -> SettingSheet {
             stability: Vec::new(),
         };
     };
-    // The data-sheet engine takes the setting as the pilot balance ky yo / aP0,
-    // which gives back this yo.
+    // The pilot balance ky yo / aP0 read back as a setting gives exactly this yo (no
+    // second solve of the set pressure).
     let balance = crate::datasheet::equilibrium::pilot_balance(&w);
+    let by = crate::datasheet::SetBy::PilotBalance;
     let pq: Vec<f64> = PQ_LPM.iter().map(|q| q * LPM).collect();
     let t3: Vec<f64> = T3_LPM.iter().map(|q| q * LPM).collect();
     SettingSheet {
         p_set,
         yo,
-        characteristic: characteristic(&p, balance, &pq).ok(),
-        stability: row(&p, balance, &t3).unwrap_or_default(),
+        characteristic: characteristic_by(&p, by, balance, &pq).ok(),
+        stability: row_by(&p, by, balance, &t3).unwrap_or_default(),
     }
 }
 
