@@ -418,7 +418,8 @@ impl Fuzz {
                     } else {
                         Expect::Ok
                     };
-                    if status == OK {
+                    // A documented warning (cavitation) is a completed step too.
+                    if status == OK || status == fmi3Status::fmi3Warning {
                         assert_eq!((ev, term), (fmi3False, fmi3False), "{ctx}");
                         if early.is_true() {
                             assert!(last >= t && last < t + h, "{ctx}: early return at {last}");
