@@ -154,6 +154,7 @@ pub fn page(
     scenario: &Scenario,
     s2: &[(f64, Table)],
     datasheet: Option<&str>,
+    figures: &guide::Figures,
 ) -> Result<String, String> {
     let get = |k: &str| {
         info.iter()
@@ -197,9 +198,12 @@ Binaries: {binaries}.</p>
         guid = escape(get("guid")),
         binaries = escape(get("binaries")),
     );
-    h.push_str(&guide::what_it_is(&crate::datasheet::base64(&crate::icon::valve_png())));
-    h.push_str(&guide::connecting(vars));
-    h.push_str(&guide::setting());
+    h.push_str(&guide::what_it_is(
+        &crate::datasheet::base64(&crate::icon::valve_png()),
+        figures,
+    ));
+    h.push_str(&guide::connecting(vars, figures));
+    h.push_str(&guide::setting(figures));
     match datasheet {
         Some(sheet) => h.push_str(sheet),
         None => h.push_str(
@@ -315,12 +319,14 @@ mod tests {
         };
         let s2 = vec![(2e-3, Table::parse("t,P,Qp\n0,0,0\n1,1e7,5e-4\n").unwrap())];
         let info = vec![("modelName".to_string(), "pilot_valve".to_string())];
+        let fig = guide::Figures::new(5e-6);
         let h = page(
             &info,
             &vars,
             &s1,
             &s2,
             Some("<h2 id=\"datasheet\">11. Data sheet</h2>"),
+            &fig,
         )
         .unwrap();
         assert!(h.contains("<td><code>yo</code></td>") && h.contains("2e-3"));
@@ -333,12 +339,15 @@ mod tests {
         );
         assert_eq!(h.matches("<svg").count(), 3, "S1 pressures, lifts, S2");
         assert!(h.contains("peak 129 bar"));
+        // The guide's figures are the library's: the default p_set, V, the coupling step.
+        assert!(h.contains("100 bar by\ndefault") && h.contains("100 cm3") && h.contains("a step of 5 us"));
         let missing = page(
             &info,
             &vars,
             &Scenario::Missing("no runner".into()),
             &[],
             None,
+            &fig,
         )
         .unwrap();
         assert!(missing.contains("No scenario plots") && !missing.contains("<svg"));
@@ -347,7 +356,7 @@ mod tests {
             figures: String::new(),
         };
         assert!(
-            page(&info, &vars, &bad, &[], None).is_err(),
+            page(&info, &vars, &bad, &[], None, &fig).is_err(),
             "a CSV without P1 is an error"
         );
     }

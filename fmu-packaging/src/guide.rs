@@ -7,9 +7,54 @@ use crate::plot::escape;
 use crate::variables::Variable;
 use std::fmt::Write as _;
 
+/// The figures the guide quotes, from the valve library itself (the FMU's own code and
+/// defaults) and from the packaged circuit: none is typed into the page.
+pub struct Figures {
+    /// The data sheet's settings [bar], lowest and highest, and its rated flow [L/min].
+    pub setting_lo: f64,
+    pub setting_hi: f64,
+    pub rated_lpm: f64,
+    /// The default p_set [bar], its reference flow [L/min], the rated pressure and the largest
+    /// p_set [bar], the largest precompression [mm].
+    pub p_set: f64,
+    pub q_set_lpm: f64,
+    pub rated_bar: f64,
+    pub p_set_max: f64,
+    pub yo_max_mm: f64,
+    /// The inlet volume [cm3], the DefaultExperiment's step [ms], the coupling step circuit.ssp
+    /// derived for the packaged pump and hose [us].
+    pub v_cm3: f64,
+    pub default_step_ms: f64,
+    pub coupling_us: f64,
+}
+
+impl Figures {
+    /// The library's figures; `coupling_step` [s] is circuit.ssp's.
+    #[must_use]
+    pub fn new(coupling_step: f64) -> Self {
+        let cfg = valve::datasheet::Config::default();
+        let v = valve::model::ParamValues::default();
+        let fold = |f: fn(f64, f64) -> f64, init: f64, xs: &[f64]| xs.iter().copied().fold(init, f);
+        Figures {
+            setting_lo: fold(f64::min, f64::INFINITY, &cfg.pq_settings) / 1e5,
+            setting_hi: fold(f64::max, 0.0, &cfg.pq_settings) / 1e5,
+            rated_lpm: fold(f64::max, 0.0, &cfg.pq_flows) * 60_000.0,
+            p_set: v.p_set / 1e5,
+            q_set_lpm: v.Q_set * 60_000.0,
+            rated_bar: valve::model::RATED_PRESSURE / 1e5,
+            p_set_max: valve::model::P_SET_MAX / 1e5,
+            yo_max_mm: valve::model::YO_MAX * 1e3,
+            v_cm3: v.V * 1e6,
+            // to 1 ns, as a person writes it ("5 us", not "5.000 us")
+            default_step_ms: (valve::fmu::md::DEFAULT_STEP_SIZE * 1e6).round() / 1e3,
+            coupling_us: (coupling_step * 1e9).round() / 1e3,
+        }
+    }
+}
+
 /// "What it is": one paragraph and the valve's icon (a PNG, inline).
 #[must_use]
-pub fn what_it_is(icon_png_base64: &str) -> String {
+pub fn what_it_is(icon_png_base64: &str, f: &Figures) -> String {
     format!(
         r#"<h2 id="what">1. What it is</h2>
 <p><img alt="valve icon" src="data:image/png;base64,{icon_png_base64}" style="float:right;width:96px;margin:0 0 .5em 1em">
@@ -17,12 +62,16 @@ A two-stage pilot operated pressure relief valve of nominal size 10 (after O. Ga
 Sys., Meas., Control 135(1) 011011, 2013): a main-stage piston that opens the inlet to tank, held
 shut by a soft spring and by the pressure above it; a pilot poppet on a stiff spring that cracks at
 the set pressure and, through two damping orifices, lets the main stage open. It limits the
-pressure of a hydraulic circuit to its set pressure <code>p_set</code> (50 to 315 bar; 100 bar by
-default) for flows up to 120 L/min, with the dynamics of both stages: the overshoot and settling
+pressure of a hydraulic circuit to its set pressure <code>p_set</code> ({lo:.0} to {hi:.0} bar; {ps:.0} bar by
+default) for flows up to {q:.0} L/min, with the dynamics of both stages: the overshoot and settling
 when a load closes, the override, the friction hysteresis, the pilot's stability. A directional
 control valve (DCV) in parallel lets a test open and shut the inlet to tank. Co-Simulation (its own
 stiff integrator; any communication step) and Model Exchange in one binary.</p>
-"#
+"#,
+        lo = f.setting_lo,
+        hi = f.setting_hi,
+        ps = f.p_set,
+        q = f.rated_lpm,
     )
 }
 
@@ -45,7 +94,7 @@ fn port_rows(vars: &[&Variable]) -> String {
 /// "Connecting it": the ports with units, the sign conventions, the circuit, the
 /// communication step a line needs and why, and what the inlet volume holds.
 #[must_use]
-pub fn connecting(vars: &[Variable]) -> String {
+pub fn connecting(vars: &[Variable], f: &Figures) -> String {
     let ports: Vec<&Variable> = vars
         .iter()
         .filter(|v| v.causality == "input" || v.causality == "output")
@@ -76,35 +125,43 @@ A hose or line with inertance <code>Lh</code> [kg/m4], volume <code>Vh</code> an
 and while the valve is shut (the DCV closed, the pilot not yet cracked) nothing but the line's own
 resistance <code>Rh</code> damps that mode, so the one-step lag of the exchange, which takes about
 <code>omega^2 h / 2</code> of damping from it, must stay below <code>Rh / (2 Lh)</code>. For the
-packaged pump and hose (<code>pump_circuit.fmu</code>, <code>circuit.ssp</code>) that is a step of 5 us;
+packaged pump and hose (<code>pump_circuit.fmu</code>, <code>circuit.ssp</code>) that is a step of {cu} us;
 <code>circuit.ssp</code> annotates the step it derived that way. The step of this FMU's
-DefaultExperiment (1 ms) is for the valve on its own, not for a coupled line.</p>
-<p><b>What <code>V</code> holds.</b> The inlet volume <code>V</code> (100 cm3 by default) is the valve's
+DefaultExperiment ({ds} ms) is for the valve on its own, not for a coupled line.</p>
+<p><b>What <code>V</code> holds.</b> The inlet volume <code>V</code> ({v:.0} cm3 by default) is the valve's
 inlet cavity together with the line from the pump, lumped. If your circuit models that line (a
 hose FMU with its own volume), subtract the line's volume from <code>V</code>, or it is counted
 twice and the pressure rises too slowly.</p>
 "#,
-        rows = port_rows(&ports)
+        rows = port_rows(&ports),
+        cu = f.coupling_us,
+        ds = f.default_step_ms,
+        v = f.v_cm3,
     )
 }
 
 /// "Setting it": the set pressure and the screw.
 #[must_use]
-pub fn setting() -> String {
-    r#"<h2 id="setting">3. Setting it</h2>
+pub fn setting(f: &Figures) -> String {
+    format!(
+        r#"<h2 id="setting">3. Setting it</h2>
 <p>Set the valve by the pressure on its nameplate: <code>p_set</code> [Pa; shown in bar] is the
 inlet pressure (gauge, tank at 0) at which the valve passes <code>Q_set</code> [m3/s; default
-1 L/min, the cracking flow of a data sheet] with the flow rising. The FMU solves the pilot spring
+{qs:.0} L/min, the cracking flow of a data sheet] with the flow rising. The FMU solves the pilot spring
 precompression <code>yo</code> (a calculated parameter: read it, never set it) from the pair when
 initialisation ends, and again when either is set during a run (Co-Simulation: at that call;
 Model Exchange: in Event Mode); a set costs one steady solve, microseconds. A pair the valve
-cannot reach (with <code>yo</code> from 0 to 20 mm, the pilot inside its stroke, a stable
+cannot reach (with <code>yo</code> from 0 to {yo:.0} mm, the pilot inside its stroke, a stable
 equilibrium at <code>Q_set</code>) is an error naming the reachable range, and the last good pair
-stays; above the rated 315 bar the FMU accepts the value with a warning. With fmpy:
-<code>simulate_fmu("pilot_valve.fmu", start_values={"p_set": 200e5})</code>. To set the spring
+stays; above the rated {rb:.0} bar (up to {pm:.0} bar) the FMU accepts the value with a warning. With fmpy:
+<code>simulate_fmu("pilot_valve.fmu", start_values={{"p_set": 200e5}})</code>. To set the spring
 itself (precompression studies): <code>set_by_screw = true</code> and <code>yo_screw</code> [m].</p>
-"#
-    .to_string()
+"#,
+        qs = f.q_set_lpm,
+        yo = f.yo_max_mm,
+        rb = f.rated_bar,
+        pm = f.p_set_max,
+    )
 }
 
 /// "Limits of the model".
