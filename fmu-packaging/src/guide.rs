@@ -52,6 +52,31 @@ impl Figures {
     }
 }
 
+impl Figures {
+    /// Where the packaged model description gives a figure too (a start value), the two must
+    /// agree: the library the page quotes is the one the binary was built from.
+    pub fn check_against(&self, vars: &[Variable]) -> Result<(), String> {
+        let start = |name: &str| -> Result<f64, String> {
+            vars.iter()
+                .find(|v| v.name == name)
+                .and_then(|v| v.start.parse().ok())
+                .ok_or_else(|| format!("modelDescription.xml: no numeric start of {name}"))
+        };
+        for (name, page, xml) in [
+            ("p_set", self.p_set * 1e5, start("p_set")?),
+            ("Q_set", self.q_set_lpm / 60_000.0, start("Q_set")?),
+            ("V", self.v_cm3 * 1e-6, start("V")?),
+        ] {
+            if (page - xml).abs() > 1e-9 * xml.abs() {
+                return Err(format!(
+                    "the page's {name} ({page}) is not the model description's start ({xml})"
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// "What it is": one paragraph and the valve's icon (a PNG, inline).
 #[must_use]
 pub fn what_it_is(icon_png_base64: &str, f: &Figures) -> String {

@@ -310,6 +310,7 @@ fn run() -> Res<PathBuf> {
     let pump_xml = String::from_utf8(pump_xml).map_err(|_| "the pump's XML is not UTF-8".to_string())?;
     let coupling = ssp::coupling(&model::Model::parse(&xml_text)?, &model::Model::parse(&pump_xml)?)?;
     let figures = guide::Figures::new(coupling.step);
+    figures.check_against(&vars)?;
     let html = doc::page(&info, &vars, &scenario, &s2, sheet.as_deref(), &figures)?;
     step(&format!("documentation/index.html: {} bytes", html.len()));
 
