@@ -122,13 +122,19 @@ def test_s3_follows_the_oracle(unzipdir, md, oracle):
     compare("S3 defaults", fmu_s3(unzipdir, md), oracle("defaults", S3_AV))
 
 
-@pytest.mark.parametrize("case", ["defaults"])
-def test_oracle_is_converged(oracle, case):
+def test_oracle_is_converged(unzipdir, md):
     """The oracle's own error at RTOL, against RTOL / 10, is far below the tolerance: on the
-    defaults (the other cases integrate the same equations at the same tolerances; each run at
-    RTOL / 10 costs about a minute of Radau here)."""
-    d = np.abs(oracle(case, S1_AV) - oracle(case, S1_AV, rtol=RTOL / 10)).max()
-    print(f"S1 {case}, Radau rtol {RTOL:g} vs {RTOL / 10:g}: {d / BAR:.2e} bar")
+    defaults' S1 to 0.3 s, the closure, the peak and the settling where the error is made (the
+    other cases integrate the same equations at the same tolerances; at RTOL / 10 the whole S1
+    costs three minutes of Radau here, the window a fraction of it)."""
+    yo = util.solved_yo(unzipdir, md)
+    p = Params.from_model_description(md, yo=yo)
+    av = [(t, a) for t, a in S1_AV if t < 0.3] + [(0.3, 0.0)]
+    grid = GRID[GRID <= 0.3 + 1e-12]
+    a, _ = integrate.run(p, av, util.QP, 0.0, grid, rtol=RTOL)
+    b, _ = integrate.run(p, av, util.QP, 0.0, grid, rtol=RTOL / 10)
+    d = np.abs(a[:3] - b[:3]).max()
+    print(f"S1 defaults to 0.3 s, Radau rtol {RTOL:g} vs {RTOL / 10:g}: {d / BAR:.2e} bar")
     assert d <= TOL / 20
 
 
