@@ -59,7 +59,10 @@ fn bench(c: &mut Criterion) {
     assert!(!comp.is_null());
     let mut x = [0.0; NX];
     unsafe {
-        assert_eq!((api.fmi2SetupExperiment)(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0), ok);
+        assert_eq!(
+            (api.fmi2SetupExperiment)(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+            ok
+        );
         assert_eq!(
             (api.fmi2SetBoolean)(comp, &md::VR_steady_init, 1, &fmi2True),
             ok
@@ -88,8 +91,17 @@ fn bench(c: &mut Criterion) {
     g.bench_function("C API: full A by 7 GetDirectionalDerivative", |b| {
         b.iter(|| {
             for (j, vr) in STATES.iter().enumerate() {
-                let st =
-                    unsafe { (api.fmi2GetDirectionalDerivative)(comp, DERS.as_ptr(), NX, vr, 1, &1.0, a[j].as_mut_ptr()) };
+                let st = unsafe {
+                    (api.fmi2GetDirectionalDerivative)(
+                        comp,
+                        DERS.as_ptr(),
+                        NX,
+                        vr,
+                        1,
+                        &1.0,
+                        a[j].as_mut_ptr(),
+                    )
+                };
                 assert_eq!(st, ok);
             }
             black_box(a[0][0])
@@ -153,7 +165,10 @@ fn load3() -> Option<fmi_host::fmi3::Fmu> {
         std::env::consts::DLL_SUFFIX
     ));
     if !file.exists() {
-        eprintln!("{} not built: no FMI 3.0 row (cargo build --release -p pilot_valve_fmi3)", file.display());
+        eprintln!(
+            "{} not built: no FMI 3.0 row (cargo build --release -p pilot_valve_fmi3)",
+            file.display()
+        );
         return None;
     }
     unsafe { fmi_host::fmi3::Fmu::load(&file) }.ok()
@@ -190,7 +205,10 @@ fn bench_s1(c: &mut Criterion) {
     assert!(!comp.is_null());
     let mut dx = [0.0; NX];
     unsafe {
-        assert_eq!((api.fmi2SetupExperiment)(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0), ok);
+        assert_eq!(
+            (api.fmi2SetupExperiment)(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+            ok
+        );
         assert_eq!((api.fmi2EnterInitializationMode)(comp), ok);
         assert_eq!((api.fmi2ExitInitializationMode)(comp), ok);
         assert_eq!((api.fmi2EnterContinuousTimeMode)(comp), ok);
@@ -199,7 +217,10 @@ fn bench_s1(c: &mut Criterion) {
             assert_eq!((api.fmi2SetContinuousStates)(comp, x.as_ptr(), NX), ok);
             assert_eq!((api.fmi2GetDerivatives)(comp, dx.as_mut_ptr(), NX), ok);
             let d = model::derivatives(&p, &model::State::from(*x), &u);
-            assert!(dx.iter().zip(d.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
+            assert!(dx
+                .iter()
+                .zip(d.iter())
+                .all(|(a, b)| a.to_bits() == b.to_bits()));
         }
     }
     let fmu3 = load3();
@@ -221,14 +242,23 @@ fn bench_s1(c: &mut Criterion) {
         assert!(!c3.is_null());
         let ok3 = fmi3Status::fmi3OK;
         unsafe {
-            assert_eq!((api3.fmi3EnterInitializationMode)(c3, fmi3False, 0.0, 0.0, fmi3False, 0.0), ok3);
+            assert_eq!(
+                (api3.fmi3EnterInitializationMode)(c3, fmi3False, 0.0, 0.0, fmi3False, 0.0),
+                ok3
+            );
             assert_eq!((api3.fmi3ExitInitializationMode)(c3), ok3);
             assert_eq!((api3.fmi3EnterContinuousTimeMode)(c3), ok3);
             for x in &xs {
                 assert_eq!((api3.fmi3SetContinuousStates)(c3, x.as_ptr(), NX), ok3);
-                assert_eq!((api3.fmi3GetContinuousStateDerivatives)(c3, dx.as_mut_ptr(), NX), ok3);
+                assert_eq!(
+                    (api3.fmi3GetContinuousStateDerivatives)(c3, dx.as_mut_ptr(), NX),
+                    ok3
+                );
                 let d = model::derivatives(&p, &model::State::from(*x), &u);
-                assert!(dx.iter().zip(d.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
+                assert!(dx
+                    .iter()
+                    .zip(d.iter())
+                    .all(|(a, b)| a.to_bits() == b.to_bits()));
             }
         }
         (api3, c3)
@@ -259,19 +289,22 @@ fn bench_s1(c: &mut Criterion) {
         })
     });
     if let Some((api3, c3)) = inst3 {
-        g.bench_function("fmi3: SetContinuousStates + GetContinuousStateDerivatives over S1", |b| {
-            b.iter(|| {
-                let mut acc = 0.0;
-                for x in &xs {
-                    unsafe {
-                        (api3.fmi3SetContinuousStates)(c3, black_box(x.as_ptr()), NX);
-                        (api3.fmi3GetContinuousStateDerivatives)(c3, dx.as_mut_ptr(), NX);
+        g.bench_function(
+            "fmi3: SetContinuousStates + GetContinuousStateDerivatives over S1",
+            |b| {
+                b.iter(|| {
+                    let mut acc = 0.0;
+                    for x in &xs {
+                        unsafe {
+                            (api3.fmi3SetContinuousStates)(c3, black_box(x.as_ptr()), NX);
+                            (api3.fmi3GetContinuousStateDerivatives)(c3, dx.as_mut_ptr(), NX);
+                        }
+                        acc += dx[4];
                     }
-                    acc += dx[4];
-                }
-                black_box(acc)
-            })
-        });
+                    black_box(acc)
+                })
+            },
+        );
         unsafe { (api3.fmi3FreeInstance)(c3) };
     }
     g.finish();

@@ -114,12 +114,21 @@ fn run_s1(api: &Api, guid: &CString, vr: &Vrs, h: f64) -> (f64, f64) {
             0,
         );
         assert!(!c.is_null(), "fmi2Instantiate returned NULL");
-        check("fmi2SetupExperiment", (api.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 1, 1.5));
-        check("fmi2EnterInitializationMode", (api.fmi2EnterInitializationMode)(c));
+        check(
+            "fmi2SetupExperiment",
+            (api.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 1, 1.5),
+        );
+        check(
+            "fmi2EnterInitializationMode",
+            (api.fmi2EnterInitializationMode)(c),
+        );
         let (av0, _) = av_s1(0.0);
         check("fmi2SetReal", (api.fmi2SetReal)(c, &vr.av, 1, &av0));
         check("fmi2SetReal", (api.fmi2SetReal)(c, &vr.qp, 1, &5e-4));
-        check("fmi2ExitInitializationMode", (api.fmi2ExitInitializationMode)(c));
+        check(
+            "fmi2ExitInitializationMode",
+            (api.fmi2ExitInitializationMode)(c),
+        );
         let order: c_int = 1;
         let mut p = 0.0;
         let t0 = Instant::now();

@@ -416,8 +416,16 @@ fn figures_table(sheet: &Sheet) -> Result<String, String> {
     h.push_str("</table>\n<table class=\"sheet\"><tr><th>figure</th><th>value</th></tr>\n");
     let single: [(&str, &str, usize); 16] = [
         ("default_setting", "default set pressure p_set", 1),
-        ("yo_at_setting_min", "pilot precompression yo for p_set 50 bar", 2),
-        ("yo_at_setting_max", "pilot precompression yo for p_set 315 bar", 2),
+        (
+            "yo_at_setting_min",
+            "pilot precompression yo for p_set 50 bar",
+            2,
+        ),
+        (
+            "yo_at_setting_max",
+            "pilot precompression yo for p_set 315 bar",
+            2,
+        ),
         ("rated_flow", "rated flow", 0),
         ("main_stroke", "main stroke", 2),
         ("s1_P_steady", "S1: relief pressure at 30 L/min", 2),
@@ -430,8 +438,16 @@ fn figures_table(sheet: &Sheet) -> Result<String, String> {
             "S1: 2 % settled after the DCV is shut",
             1,
         ),
-        ("s1_pilot_lifts_at", "S1 (fast loading, not a setting): P when the pilot has lifted 1 um", 2),
-        ("s1_main_stage_lifts_at", "S1 (fast loading): P when the main stage has lifted 1 um", 2),
+        (
+            "s1_pilot_lifts_at",
+            "S1 (fast loading, not a setting): P when the pilot has lifted 1 um",
+            2,
+        ),
+        (
+            "s1_main_stage_lifts_at",
+            "S1 (fast loading): P when the main stage has lifted 1 um",
+            2,
+        ),
         (
             "s1_pilot_lead",
             "S1: pilot opens ahead of the main stage by",

@@ -340,7 +340,11 @@ mod tests {
         assert_eq!(h.matches("<svg").count(), 3, "S1 pressures, lifts, S2");
         assert!(h.contains("peak 129 bar"));
         // The guide's figures are the library's: the default p_set, V, the coupling step.
-        assert!(h.contains("100 bar by\ndefault") && h.contains("100 cm3") && h.contains("a step of 5 us"));
+        assert!(
+            h.contains("100 bar by\ndefault")
+                && h.contains("100 cm3")
+                && h.contains("a step of 5 us")
+        );
         let missing = page(
             &info,
             &vars,

@@ -66,8 +66,9 @@ impl Slave {
         // built on the FMI 2.0 layer whose types `fmi_host::fmi2` uses.
         let fmu = unsafe { Fmu::load(binary) }?;
         // SAFETY: see `FixedLogger`.
-        let logger =
-            unsafe { std::mem::transmute::<FixedLogger, fmi2CallbackLogger>(logger as FixedLogger) };
+        let logger = unsafe {
+            std::mem::transmute::<FixedLogger, fmi2CallbackLogger>(logger as FixedLogger)
+        };
         let log = Box::<Log>::default();
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(logger),
@@ -150,7 +151,13 @@ impl Slave {
         let order = vec![1 as c_int; vr.len()];
         // SAFETY: all three arrays hold vr.len() elements.
         let s = unsafe {
-            (self.fmu.api.fmi2SetRealInputDerivatives)(self.c, vr.as_ptr(), vr.len(), order.as_ptr(), dv.as_ptr())
+            (self.fmu.api.fmi2SetRealInputDerivatives)(
+                self.c,
+                vr.as_ptr(),
+                vr.len(),
+                order.as_ptr(),
+                dv.as_ptr(),
+            )
         };
         self.check("fmi2SetRealInputDerivatives", s)
     }
@@ -158,7 +165,8 @@ impl Slave {
     pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Res<()> {
         assert_eq!(vr.len(), out.len());
         // SAFETY: both arrays hold vr.len() elements.
-        let s = unsafe { (self.fmu.api.fmi2GetReal)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        let s =
+            unsafe { (self.fmu.api.fmi2GetReal)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
         self.check("fmi2GetReal", s)
     }
 

@@ -96,7 +96,9 @@ impl Instance {
     pub fn enter_init(&mut self, tolerance: Option<f64>, start: f64, stop: f64) -> Res<()> {
         let (tdef, tol) = tolerance.map_or((fmi3False, 0.0), |t| (fmi3True, t));
         // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.api.fmi3EnterInitializationMode)(self.i, tdef, tol, start, fmi3True, stop) };
+        let s = unsafe {
+            (self.fmu.api.fmi3EnterInitializationMode)(self.i, tdef, tol, start, fmi3True, stop)
+        };
         self.check("fmi3EnterInitializationMode", s)
     }
 
@@ -119,7 +121,13 @@ impl Instance {
         }
         // SAFETY: both arrays hold vr.len() elements (scalar variables).
         let s = unsafe {
-            (self.fmu.api.fmi3GetFloat64)(self.i, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len())
+            (self.fmu.api.fmi3GetFloat64)(
+                self.i,
+                vr.as_ptr(),
+                vr.len(),
+                out.as_mut_ptr(),
+                out.len(),
+            )
         };
         self.check("fmi3GetFloat64", s)
     }

@@ -307,8 +307,12 @@ fn run() -> Res<PathBuf> {
     };
     // The coupling step circuit.ssp derives from the packaged valve and pump, for the page.
     let pump_xml = read(&root.join("pump_circuit/modelDescription.xml"))?;
-    let pump_xml = String::from_utf8(pump_xml).map_err(|_| "the pump's XML is not UTF-8".to_string())?;
-    let coupling = ssp::coupling(&model::Model::parse(&xml_text)?, &model::Model::parse(&pump_xml)?)?;
+    let pump_xml =
+        String::from_utf8(pump_xml).map_err(|_| "the pump's XML is not UTF-8".to_string())?;
+    let coupling = ssp::coupling(
+        &model::Model::parse(&xml_text)?,
+        &model::Model::parse(&pump_xml)?,
+    )?;
     let figures = guide::Figures::new(coupling.step);
     figures.check_against(&vars)?;
     let html = doc::page(&info, &vars, &scenario, &s2, sheet.as_deref(), &figures)?;

@@ -348,30 +348,22 @@ fn build_one(
     match route {
         Route::Rustup => {
             cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-            cmd.arg("build").args(&profile).args([
-                "--lib",
-                "-p",
-                package,
-                "--target",
-                p.triple,
-            ]);
+            cmd.arg("build")
+                .args(&profile)
+                .args(["--lib", "-p", package, "--target", p.triple]);
             out_dir = target.to_path_buf();
         }
         Route::DebianBuildStd => {
             out_dir = target.join("cross-debian-rust");
             cmd = Command::new(DEBIAN_CARGO);
-            cmd.arg("build").args(&profile).args([
-                "--lib",
-                "-p",
-                package,
-                "--target",
-                p.triple,
-            ])
-            .arg("-Zbuild-std=std,panic_unwind")
-            .env("RUSTC", DEBIAN_RUSTC)
-            .env("RUSTC_BOOTSTRAP", "1")
-            .env("CARGO_TARGET_DIR", &out_dir)
-            .env_remove("RUSTDOC");
+            cmd.arg("build")
+                .args(&profile)
+                .args(["--lib", "-p", package, "--target", p.triple])
+                .arg("-Zbuild-std=std,panic_unwind")
+                .env("RUSTC", DEBIAN_RUSTC)
+                .env("RUSTC_BOOTSTRAP", "1")
+                .env("CARGO_TARGET_DIR", &out_dir)
+                .env_remove("RUSTDOC");
         }
     }
     if std::env::var_os(&linker_var).is_none() {

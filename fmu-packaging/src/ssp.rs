@@ -422,12 +422,19 @@ mod tests {
 
     #[test]
     fn the_sets_are_the_data_sheet_set_pressures() {
-        let m = model(&[var("p_set", "1e7"), var("Q_set", "1.6666666666666667e-05")], None);
+        let m = model(
+            &[var("p_set", "1e7"), var("Q_set", "1.6666666666666667e-05")],
+            None,
+        );
         let s = settings(&m).unwrap();
         let bars: Vec<f64> = s.iter().map(|x| x.p_set / 1e5).collect();
         assert_eq!(bars, [50.0, 100.0, 200.0, 315.0]);
         assert_eq!(s[1].name, "valve_100bar");
-        assert!(s[1].description.contains("1.000 L/min"), "{}", s[1].description);
+        assert!(
+            s[1].description.contains("1.000 L/min"),
+            "{}",
+            s[1].description
+        );
         assert!(!s[1].description.contains("  "), "{}", s[1].description);
     }
 

@@ -89,7 +89,10 @@ mod tests {
         assert!(yo.description.starts_with("Pilot spring precompression"));
         let p_set = v.iter().find(|v| v.name == "p_set").unwrap();
         assert_eq!(p_set.start, "10000000.0");
-        assert_eq!((p_set.unit.as_str(), p_set.display_unit.as_str()), ("Pa", "bar"));
+        assert_eq!(
+            (p_set.unit.as_str(), p_set.display_unit.as_str()),
+            ("Pa", "bar")
+        );
         // P gives only a declaredType: its unit and display unit come from the type.
         let p = v.iter().find(|v| v.name == "P").unwrap();
         assert_eq!(

@@ -55,7 +55,10 @@ fn every_header_function_resolves_and_the_basics_work_through_dlopen() {
         }
         let platform = api.fmi2GetTypesPlatform;
         assert_eq!(CStr::from_ptr(platform()).to_str().unwrap(), "default");
-        assert_eq!(CStr::from_ptr((api.fmi2GetVersion)()).to_str().unwrap(), "2.0");
+        assert_eq!(
+            CStr::from_ptr((api.fmi2GetVersion)()).to_str().unwrap(),
+            "2.0"
+        );
         let instantiate = api.fmi2Instantiate;
         let c = instantiate(
             c"x".as_ptr(),
@@ -84,7 +87,10 @@ fn every_header_function_resolves_and_the_basics_work_through_dlopen() {
             0,
         );
         assert!(c.is_null(), "wrong GUID");
-        assert_eq!((api.fmi2DoStep)(null_mut(), 0.0, 1e-3, 0), fmi2Status::fmi2Error);
+        assert_eq!(
+            (api.fmi2DoStep)(null_mut(), 0.0, 1e-3, 0),
+            fmi2Status::fmi2Error
+        );
         (api.fmi2FreeInstance)(null_mut());
     }
 }

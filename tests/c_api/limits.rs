@@ -12,7 +12,11 @@ fn seated_penetration_at_rest_is_the_preload_over_kc() {
     let host = Host::new();
     // p_set = 100 bar (the default) and 315 bar; yo as the FMU solved it.
     for (p_set, y_readme) in [(100e5, -1.15e-6), (315e5, -3.84e-6)] {
-        let rest = [(md::VR_Qp, 0.0), (md::VR_av, valve::scenario::AV_OPEN), (md::VR_p_set, p_set)];
+        let rest = [
+            (md::VR_Qp, 0.0),
+            (md::VR_av, valve::scenario::AV_OPEN),
+            (md::VR_p_set, p_set),
+        ];
         let c = me_running(&host, &rest, true);
         let yo = get(c, md::VR_yo);
         let (kx, xoo, ky, kc) = (

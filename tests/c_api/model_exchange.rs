@@ -127,7 +127,11 @@ fn an_importers_calling_sequence_and_the_values_it_gets() {
         }
         assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), 1), ERROR);
         let n = model::N_EVENT_INDICATORS;
-        assert!(logged(&host, 3, &format!("ni = 1, but the model has {n} event indicators")));
+        assert!(logged(
+            &host,
+            3,
+            &format!("ni = 1, but the model has {n} event indicators")
+        ));
         assert_eq!(fmi2GetEventIndicators(c, null_mut(), 0), ERROR);
         // A time event from the importer: back to event mode and out again.
         assert_eq!(fmi2EnterEventMode(c), OK);
@@ -355,10 +359,6 @@ fn an_importers_own_implicit_euler_reaches_the_relief_pressure() {
     // Regression pin: the model's own S1 figure (tests/pinned/s1_default.json: Radau5 of the
     // same equations), it catches a change, not a wrong equation (docs/CLAIMS.md).
     let pin = valve::scenario::pinned_s1().P;
-    assert!(
-        (P - pin).abs() < 0.005 * pin,
-        "P = {} bar",
-        P / 1e5
-    );
+    assert!((P - pin).abs() < 0.005 * pin, "P = {} bar", P / 1e5);
     unsafe { fmi2FreeInstance(c) };
 }

@@ -168,7 +168,11 @@ fn check_mode(
         let p_set = get(c, md::VR_p_set);
         refused(host, c, mode, readable, md::VR_p_set, &[p_set, 120e5]);
     } else {
-        h(md::VR_p_set, 120e5, &[-1e5, 0.0, 700e5, f64::NAN, f64::INFINITY]);
+        h(
+            md::VR_p_set,
+            120e5,
+            &[-1e5, 0.0, 700e5, f64::NAN, f64::INFINITY],
+        );
     }
     // Fixed parameters: each with its own range rule.
     if settable == Settable::All {

@@ -15,12 +15,12 @@
 //!
 //! `FUZZ_SEED` (default 0x5eed) and `FUZZ_SEQUENCES` (default 10000 in release, 2000 in debug) set the run.
 use crate::support::*;
-use valve::scenario::AV_OPEN;
 use fmi2_layer::types::*;
 use fmi_md::vars::{Causality, VarType, Variability};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 use valve::fmu::md;
+use valve::scenario::AV_OPEN;
 
 /// What a call does to the shadow's FMU states when it succeeds.
 type OnSuccess = Box<dyn FnOnce(&mut Vec<(fmi2FMUstate, Shadow)>)>;
@@ -374,7 +374,9 @@ impl Fuzz {
                     };
                     let v = self.rng.pick(&[fmi2False, fmi2True, 7, -1]);
                     status = (api.fmi2SetBoolean)(c, &vr, 1, &v);
-                    let flag = vr == md::VR_steady_init || vr == md::VR_set_by_screw || vr == md::VR_realtime;
+                    let flag = vr == md::VR_steady_init
+                        || vr == md::VR_set_by_screw
+                        || vr == md::VR_realtime;
                     expect = if !flag || sh.s == S::Done {
                         Expect::Error
                     } else {

@@ -47,7 +47,10 @@ fn the_step_limit_ends_a_step_with_discard_at_the_last_accepted_step() {
         assert_eq!((api.fmi2SetDebugLogging)(c, fmi2True, 1, &cat), OK);
         assert_eq!((api.fmi2SetupExperiment)(c, 1, 1e-6, 0.0, 0, 0.0), OK);
         // The chattering pilot has no stable set point: set by the screw.
-        assert_eq!((api.fmi2SetBoolean)(c, &md::VR_set_by_screw, 1, &fmi2True), OK);
+        assert_eq!(
+            (api.fmi2SetBoolean)(c, &md::VR_set_by_screw, 1, &fmi2True),
+            OK
+        );
         assert_eq!((api.fmi2SetReal)(c, &md::VR_cy, 1, &CY), OK);
         // the set pressure's solve refuses the unstable steady state: the screw sets yo
         assert_eq!(

@@ -18,7 +18,7 @@ pub const REF_RTOL: f64 = 1e-12;
 /// tolerance (`valve::simulator::MIN_RTOL`; a tighter request is raised to it).
 pub const CHECK_RTOL: f64 = 1e-9;
 /// The native route's reference: the same CVODE (difference-quotient Jacobian, the same
-/// nominals, restarts) at this rtol (issue 23).
+/// nominals, restarts) at this rtol, a decade below the sweep's tightest (1e-10).
 pub const NATIVE_REF_RTOL: f64 = 1e-11;
 
 /// How CVODE reaches the equations.

@@ -139,7 +139,15 @@ unsafe extern "C" fn jacobian(
     let a = (u.matrix)(jac);
     for (j, vr) in STATE_VRS.iter().enumerate() {
         let col = a.add(j * NX);
-        let st = ((&*u.api).fmi2GetDirectionalDerivative)(u.c, DERIVATIVE_VRS.as_ptr(), NX, vr, 1, &1.0, col);
+        let st = ((&*u.api).fmi2GetDirectionalDerivative)(
+            u.c,
+            DERIVATIVE_VRS.as_ptr(),
+            NX,
+            vr,
+            1,
+            &1.0,
+            col,
+        );
         if st != fmi2Status::fmi2OK {
             return code(st);
         }
@@ -265,10 +273,19 @@ pub fn run(
         }
 
         let t0 = Timer::start();
-        inst.check((api.fmi2ExitInitializationMode)(c), "fmi2ExitInitializationMode")?;
+        inst.check(
+            (api.fmi2ExitInitializationMode)(c),
+            "fmi2ExitInitializationMode",
+        )?;
         inst.event_iteration()?;
-        inst.check((api.fmi2EnterContinuousTimeMode)(c), "fmi2EnterContinuousTimeMode")?;
-        inst.check((api.fmi2GetContinuousStates)(c, y, NX), "fmi2GetContinuousStates")?;
+        inst.check(
+            (api.fmi2EnterContinuousTimeMode)(c),
+            "fmi2EnterContinuousTimeMode",
+        )?;
+        inst.check(
+            (api.fmi2GetContinuousStates)(c, y, NX),
+            "fmi2GetContinuousStates",
+        )?;
         out.push(pressures());
 
         o.mem = (cv.CVodeCreate)(CV_BDF, o.ctx);
@@ -309,7 +326,10 @@ pub fn run(
                 inst.check((api.fmi2EnterEventMode)(c), "fmi2EnterEventMode")?;
                 inst.set_inputs(u)?;
                 inst.event_iteration()?;
-                inst.check((api.fmi2EnterContinuousTimeMode)(c), "fmi2EnterContinuousTimeMode")?;
+                inst.check(
+                    (api.fmi2EnterContinuousTimeMode)(c),
+                    "fmi2EnterContinuousTimeMode",
+                )?;
                 if opts.restart {
                     add_stats(cv, mem, &mut stats);
                     stats.restarts += 1;
@@ -329,7 +349,10 @@ pub fn run(
             }
             // The FMU at the accepted point, then the end of the step.
             inst.check((api.fmi2SetTime)(c, tb), "fmi2SetTime")?;
-            inst.check((api.fmi2SetContinuousStates)(c, y, NX), "fmi2SetContinuousStates")?;
+            inst.check(
+                (api.fmi2SetContinuousStates)(c, y, NX),
+                "fmi2SetContinuousStates",
+            )?;
             let (mut event, mut terminate) = (fmi2False, fmi2False);
             let st = (api.fmi2CompletedIntegratorStep)(c, fmi2True, &mut event, &mut terminate);
             inst.check(st, "fmi2CompletedIntegratorStep")?;

@@ -51,7 +51,7 @@ at rtol 1e-11 (DQ Jacobian), and prints the ratios at matched accuracy.
                cores do not inflate, or wall; the tables print both
   --scenario NAME  only this one: S1, \"S1 50 bar\", \"S1 200 bar\", \"S1 315 bar\", S3
   --tables     print every scenario's table (default: S1's and the summary)
-  --native     the native route's nominals: peer (default) the issue's
+  --native     the native route's nominals: peer (default) an exported FMU's own CVODE's
                [1e5 1e5 1e5 1e-4 0.9 1e-4 0.4] by state name, integrator the FMU's
                own (valve::simulator::NOMINAL), off: no native route
   --native-stop-each  the native route's steps end on every communication

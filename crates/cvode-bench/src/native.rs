@@ -2,9 +2,9 @@
 //! right-hand side is a Rust callback calling [`valve::model::derivatives`] (and the exact
 //! Jacobian [`valve::model::jacobian`], or CVODE's difference quotients), as the FMUs
 //! that OpenModelica or Dymola export call their own right-hand side from their own
-//! CVODE. The peer a user would otherwise pick (issue 23).
+//! CVODE. The peer a user would otherwise pick.
 //!
-//! Configuration (the issue's): SUNDIALS 6.4 CVODE, BDF, maximum order 5, dense matrix
+//! Configuration (that of such an exported FMU): SUNDIALS 6.4 CVODE, BDF, maximum order 5, dense matrix
 //! and solver, `atol_i = rtol * nominal_i` ([`NativeNominals`]), `CVodeReInit` at every
 //! change of the held inputs, each communication step ended exactly on its point (stop
 //! time). The initial state is the FMU's: [`valve::model::rest_state`] of the inputs at
@@ -20,7 +20,7 @@ use valve::model::{self, idx, Inputs, Params, State, N_STATES, STATE_NAMES};
 /// Where the native route's absolute tolerances' nominals come from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum NativeNominals {
-    /// The issue's peer: `[1e5, 1e5, 1e5, 1e-4, 0.9, 1e-4, 0.4]` for P, P1, P2, x, vx, y,
+    /// The peer's: `[1e5, 1e5, 1e5, 1e-4, 0.9, 1e-4, 0.4]` for P, P1, P2, x, vx, y,
     /// vy (the FMU integrator's weights before the defaults changed, commit e22e083; a
     /// state without an entry takes the FMU's [`valve::simulator::NOMINAL`]).
     Peer,
@@ -28,7 +28,7 @@ pub enum NativeNominals {
     Integrator,
 }
 
-/// The issue's peer nominals, by state name.
+/// The peer's nominals, by state name.
 pub const PEER_NOMINALS: [(&str, f64); 7] = [
     ("P", 1e5),
     ("P1", 1e5),
@@ -55,7 +55,7 @@ impl NativeNominals {
     #[must_use]
     pub fn label(self) -> &'static str {
         match self {
-            NativeNominals::Peer => "the issue's peer nominals [1e5 1e5 1e5 1e-4 0.9 1e-4 0.4]",
+            NativeNominals::Peer => "the peer's nominals [1e5 1e5 1e5 1e-4 0.9 1e-4 0.4]",
             NativeNominals::Integrator => {
                 "the FMU integrator's nominals (valve::simulator::NOMINAL)"
             }

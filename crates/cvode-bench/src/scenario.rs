@@ -3,9 +3,7 @@
 //! data sheet's p-Q settings (`valve::datasheet::Config::default().pq_settings`), each set
 //! through the FMU's tunable `p_set`, as the data sheet sets it.
 
-use valve::datasheet::{
-    Config, BAR,
-};
+use valve::datasheet::{Config, BAR};
 use valve::model::{Inputs, ParamValues};
 use valve::scenario::{s1_inputs, s3_inputs, S1_END};
 

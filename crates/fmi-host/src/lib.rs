@@ -55,12 +55,21 @@ mod tests {
     #[test]
     fn a_missing_library_or_function_is_an_error_naming_it() {
         let e = unsafe { fmi3::Fmu::load(Path::new("/nonexistent/libnothing.so")) }.err();
-        assert!(e.unwrap().contains("cannot load /nonexistent/libnothing.so"));
+        assert!(e
+            .unwrap()
+            .contains("cannot load /nonexistent/libnothing.so"));
         // The C runtime of this process is a library without a single FMI function.
-        let system = if cfg!(windows) { "kernel32.dll" } else { "libc.so.6" };
+        let system = if cfg!(windows) {
+            "kernel32.dll"
+        } else {
+            "libc.so.6"
+        };
         let lib = unsafe { libloading::Library::new(system) }.unwrap();
         let e = unsafe { fmi2::Api::resolve(&lib) }.err().unwrap();
-        assert!(e.starts_with("the binary has no fmi2GetTypesPlatform"), "{e}");
+        assert!(
+            e.starts_with("the binary has no fmi2GetTypesPlatform"),
+            "{e}"
+        );
         let e = unsafe { fmi3::Api::resolve(&lib) }.err().unwrap();
         assert!(e.starts_with("the binary has no fmi3GetVersion"), "{e}");
     }

@@ -188,9 +188,7 @@ impl Call {
             | Call::EnterStepMode
             | Call::GetOutputDerivatives
             | Call::DoStep => Interface::CoSimulation,
-            Call::InstantiateScheduledExecution | Call::ActivateModelPartition => {
-                SCHEDULED
-            }
+            Call::InstantiateScheduledExecution | Call::ActivateModelPartition => SCHEDULED,
             _ => Interface::Common,
         }
     }

@@ -123,7 +123,10 @@ fn run2(api: &fmi_host::fmi2::Api, h: f64) -> (f64, f64) {
     use fmi2_layer::types::*;
     unsafe {
         let (inst, setup) = (api.fmi2Instantiate, api.fmi2SetupExperiment);
-        let (enter, exit) = (api.fmi2EnterInitializationMode, api.fmi2ExitInitializationMode);
+        let (enter, exit) = (
+            api.fmi2EnterInitializationMode,
+            api.fmi2ExitInitializationMode,
+        );
         let (set, get) = (api.fmi2SetReal, api.fmi2GetReal);
         let (step, free) = (api.fmi2DoStep, api.fmi2FreeInstance);
         let cb = fmi2CallbackFunctions {

@@ -23,7 +23,11 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("set_pressure");
     for bar in [50.0, 100.0, 200.0, 315.0] {
         let s = set_pressure::solve_for(&v, bar * 1e5, Q_SET_DEFAULT).expect("reachable");
-        println!("p_set {bar} bar: yo = {:.6} mm in {} steady solves", s.yo * 1e3, s.solves);
+        println!(
+            "p_set {bar} bar: yo = {:.6} mm in {} steady solves",
+            s.yo * 1e3,
+            s.solves
+        );
         g.bench_function(format!("solve yo for {bar} bar"), |b| {
             b.iter(|| set_pressure::solve_for(black_box(&v), black_box(bar * 1e5), Q_SET_DEFAULT))
         });
@@ -35,7 +39,8 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             k += 1;
             let p = if k % 2 == 0 { 100e5 } else { 101e5 };
-            fmu.set_real(md::VR_p_set, black_box(p), Phase::Running).expect("set")
+            fmu.set_real(md::VR_p_set, black_box(p), Phase::Running)
+                .expect("set")
         })
     });
     let mut fmu = running();
@@ -43,7 +48,8 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             k += 1;
             let q = if k % 2 == 0 { 5e-4 } else { 5.1e-4 };
-            fmu.set_real(md::VR_Qp, black_box(q), Phase::Running).expect("set")
+            fmu.set_real(md::VR_Qp, black_box(q), Phase::Running)
+                .expect("set")
         })
     });
     let mut fmu = running();

@@ -19,10 +19,13 @@ const REPEATS: usize = 20;
 fn instance(realtime: bool, p_set: f64, u0: Inputs) -> Valve {
     let mut v = Valve::new();
     v.setup_experiment(None, 0.0, None).expect("experiment");
-    v.set_boolean(md::VR_realtime, realtime, Phase::Instantiated).expect("realtime");
-    v.set_real(md::VR_p_set, p_set, Phase::Instantiated).expect("p_set");
+    v.set_boolean(md::VR_realtime, realtime, Phase::Instantiated)
+        .expect("realtime");
+    v.set_real(md::VR_p_set, p_set, Phase::Instantiated)
+        .expect("p_set");
     v.enter_initialization().expect("init");
-    v.set_real(md::VR_av, u0.av, Phase::Initialization).expect("av");
+    v.set_real(md::VR_av, u0.av, Phase::Initialization)
+        .expect("av");
     v.exit_initialization().expect("exit");
     v
 }
@@ -60,7 +63,10 @@ fn main() {
         ("S1 315 bar", scenario::s1_inputs, 315e5),
     ];
     println!("do_step at {H} s, SetReal(av) + DoStep, min over {REPEATS} runs per call [us]");
-    println!("{:<12} {:<9} {:>8} {:>8} {:>8} {:>8}", "run", "mode", "median", "p99", "p99.99", "worst");
+    println!(
+        "{:<12} {:<9} {:>8} {:>8} {:>8} {:>8}",
+        "run", "mode", "median", "p99", "p99.99", "worst"
+    );
     let mut worst_rt = 0.0_f64;
     for (name, schedule, p_set) in runs {
         for realtime in [true, false] {

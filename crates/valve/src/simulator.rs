@@ -404,11 +404,17 @@ impl ValveSim {
             ramp: self.ramp,
         };
         // A step of k REALTIME_STEP is k steps, whatever the rounding of the times.
-        let n = ((t_end - self.t) / REALTIME_STEP * (1.0 - 1e-9)).ceil().max(1.0) as u64;
+        let n = ((t_end - self.t) / REALTIME_STEP * (1.0 - 1e-9))
+            .ceil()
+            .max(1.0) as u64;
         let h = (t_end - self.t) / n as f64;
         for k in 0..n.min(at_most) {
             // The last step ends on t_end exactly, whatever the rounding of the sum.
-            let step = if k + 1 == n { t_end - self.solver.t() } else { h };
+            let step = if k + 1 == n {
+                t_end - self.solver.t()
+            } else {
+                h
+            };
             if let Err(e) = self.solver.step_fixed(&ode, step) {
                 self.catch_up();
                 return Err(e);

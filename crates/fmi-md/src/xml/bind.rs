@@ -33,7 +33,11 @@ fn row(c: &mut Ctx, v: &Var, r: &Row, table: &str) {
             r.default
         )),
     }
-    let want_causality = if calculated { "calculatedParameter" } else { "parameter" };
+    let want_causality = if calculated {
+        "calculatedParameter"
+    } else {
+        "parameter"
+    };
     if r.variability != Variability::Continuous && v.causality != want_causality {
         c.bad(format!(
             "{at}: XML causality \"{}\", the model's {table} says \"{want_causality}\"",

@@ -326,7 +326,12 @@ pub fn generate(c: &Checked, caps: &Fmi3Capabilities, source: &str) -> Result<St
     }
     // The FMI 2.0 description has no dependencies for them: none (all knowns).
     for &i in &c.event_indicators {
-        writeln!(w, "    <EventIndicator{}/>", attr("valueReference", &c.vars[i - 1].vr.to_string())).unwrap();
+        writeln!(
+            w,
+            "    <EventIndicator{}/>",
+            attr("valueReference", &c.vars[i - 1].vr.to_string())
+        )
+        .unwrap();
     }
     writeln!(w, "  </ModelStructure>\n").unwrap();
     writeln!(w, "</fmiModelDescription>").unwrap();
@@ -451,13 +456,22 @@ mod tests {
         let c = crate::xml::read(&with_indicator(350, 1), "x", None, Some("tiny")).unwrap();
         assert_eq!(c.event_indicators, [6]);
         let x = generate(&c, &CAPS, "x").unwrap();
-        assert!(x.contains(r#"<EventIndicator valueReference="350"/>"#), "{x}");
+        assert!(
+            x.contains(r#"<EventIndicator valueReference="350"/>"#),
+            "{x}"
+        );
         let last_initial = x.rfind("<InitialUnknown").unwrap();
-        assert!(x.find("<EventIndicator").unwrap() > last_initial, "the schema's order");
+        assert!(
+            x.find("<EventIndicator").unwrap() > last_initial,
+            "the schema's order"
+        );
         // The count must be the number of indicators.
         for n in [0, 2] {
             let e = crate::xml::read(&with_indicator(350, n), "x", None, Some("tiny")).unwrap_err();
-            assert!(e.iter().any(|m| m.contains("numberOfEventIndicators")), "{e:?}");
+            assert!(
+                e.iter().any(|m| m.contains("numberOfEventIndicators")),
+                "{e:?}"
+            );
         }
         // An indicator in the derivatives' range is refused.
         let e = crate::xml::read(&with_indicator(301, 1), "x", None, Some("tiny")).unwrap_err();

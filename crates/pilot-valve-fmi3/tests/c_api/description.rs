@@ -181,7 +181,10 @@ fn model_structure_carries_over_with_value_references() {
     // The event indicators, in the model's order, after the InitialUnknowns
     // (the schema's sequence), each a local continuous Float64.
     let tags: Vec<&str> = els.iter().map(|(t, _)| t.as_str()).collect();
-    let first = tags.iter().position(|t| *t == "EventIndicator").expect("EventIndicator");
+    let first = tags
+        .iter()
+        .position(|t| *t == "EventIndicator")
+        .expect("EventIndicator");
     let last_initial = tags.iter().rposition(|t| *t == "InitialUnknown").unwrap();
     assert!(first > last_initial);
     let indicators: Vec<u32> = els
@@ -199,7 +202,10 @@ fn model_structure_carries_over_with_value_references() {
             .iter()
             .find(|(t, a)| t == "Float64" && a["valueReference"] == vr.to_string())
             .unwrap();
-        assert_eq!((a["causality"].as_str(), a["variability"].as_str()), ("local", "continuous"));
+        assert_eq!(
+            (a["causality"].as_str(), a["variability"].as_str()),
+            ("local", "continuous")
+        );
     }
 }
 

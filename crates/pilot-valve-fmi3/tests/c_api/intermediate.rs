@@ -5,8 +5,8 @@
 //! return lands on the requested time.
 
 use crate::support::*;
-use valve::scenario::AV_OPEN;
 use std::sync::{Arc, Mutex};
+use valve::scenario::AV_OPEN;
 
 fn initialised(host: &Host, required: Option<&[u32]>, av: f64) -> fmi3Instance {
     let c = instantiate_cs(host, "iu", required);

@@ -63,7 +63,10 @@ fn the_importers_calling_sequence() {
         let mut z = [f64::NAN; valve::model::N_EVENT_INDICATORS];
         assert_eq!((api.fmi3GetEventIndicators)(c, z.as_mut_ptr(), z.len()), OK);
         let p = valve::model::Params::default();
-        assert_eq!(z, valve::model::event_indicators(&p, &valve::model::State::from(x)));
+        assert_eq!(
+            z,
+            valve::model::event_indicators(&p, &valve::model::State::from(x))
+        );
         for (k, name) in valve::model::EVENT_INDICATOR_NAMES.iter().enumerate() {
             let vr = md::VARIABLES.iter().find(|v| v.name == *name).unwrap().vr;
             assert_eq!(get(c, vr), z[k], "{name} readable by fmi3GetFloat64");

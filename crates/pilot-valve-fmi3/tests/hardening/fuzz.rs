@@ -22,10 +22,10 @@
 //! release, 500 in debug) set the run; `FUZZ_TRACE` prints every call.
 
 use crate::support::*;
-use valve::scenario::AV_OPEN;
 use fmi_md::vars::{Causality, Start, VarType, Variability};
 use std::ptr::{null, null_mut};
 use std::sync::{Arc, Mutex};
+use valve::scenario::AV_OPEN;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum S {
@@ -361,7 +361,9 @@ impl Fuzz {
                     };
                     let b = fmi3Boolean(self.rng.pick(&[0u8, 1, 7]));
                     status = (api.fmi3SetBoolean)(c, &vr, 1, &b, 1);
-                    let flag = vr == md::VR_steady_init || vr == md::VR_set_by_screw || vr == md::VR_realtime;
+                    let flag = vr == md::VR_steady_init
+                        || vr == md::VR_set_by_screw
+                        || vr == md::VR_realtime;
                     expect = if !flag || !matches!(sh.s, S::Inst | S::Init) {
                         Expect::Error
                     } else {
@@ -672,7 +674,9 @@ impl Fuzz {
         let warning = fmi3Status::fmi3Warning;
         if !logging {
             assert!(
-                records.iter().all(|r| r.status == ERROR || r.status == warning),
+                records
+                    .iter()
+                    .all(|r| r.status == ERROR || r.status == warning),
                 "{ctx}: logged with logging off: {records:?}"
             );
         }

@@ -11,7 +11,7 @@ pub const LAZY_DENSE: u32 = 2;
 /// predicted error is small (else only the natural step goes past).
 pub const SHORTENED_PAST: u32 = 4;
 /// The valve simulator integrates with Rodas4 (off: with Rodas5P, for measuring the
-/// two side by side; issue 23 measured Rodas5P and kept Rodas4).
+/// two side by side; Rodas5P was no faster at matched accuracy, so Rodas4 stays).
 pub const RODAS4: u32 = 8;
 
 /// Not yet read from the environment.

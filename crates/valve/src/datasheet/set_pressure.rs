@@ -115,7 +115,10 @@ pub fn solve(v: &ParamValues) -> Result<SetPoint, SetError> {
 pub fn solve_for(v: &ParamValues, p_set: f64, Q_set: f64) -> Result<SetPoint, SetError> {
     let fail = |reason: String, with_range: bool| {
         let range = if with_range {
-            (pressure_with(v, 0.0, Q_set), pressure_with(v, YO_MAX, Q_set))
+            (
+                pressure_with(v, 0.0, Q_set),
+                pressure_with(v, YO_MAX, Q_set),
+            )
         } else {
             (None, None)
         };

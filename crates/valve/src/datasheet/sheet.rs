@@ -218,10 +218,12 @@ pub fn compute(p: &Params, cfg: &Config) -> DataSheet {
             .take(cfg.nonlinear_worst)
             .map(|s| (s.setting, s.Qp)),
     );
-    sheet.nonlinear = parallel::map(&points, cfg.threads, |&(s, q)| check_by(p, cfg.set_by, s, q))
-        .into_iter()
-        .flatten()
-        .collect();
+    sheet.nonlinear = parallel::map(&points, cfg.threads, |&(s, q)| {
+        check_by(p, cfg.set_by, s, q)
+    })
+    .into_iter()
+    .flatten()
+    .collect();
     sheet.elapsed = t0.elapsed();
     sheet
 }

@@ -106,7 +106,9 @@ fn inputs_default_equals_the_xml_starts() {
 
 #[test]
 fn states_and_flows_are_calculated_outputs_and_steady_init_is_false() {
-    let flows = ["Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv", "x_lift", "y_lift"];
+    let flows = [
+        "Q1", "Q2", "Qv", "Qts", "Qtp", "Ql", "Qrv", "x_lift", "y_lift",
+    ];
     for name in STATE_NAMES[..N_OUTPUT_STATES].iter().chain(&flows) {
         let v = var(name);
         assert_eq!(
@@ -405,7 +407,9 @@ fn start_values_are_readable_before_initialisation() {
                 // Event indicators: the model's at the rest state (xmax - x = xmax there).
                 let p = Params::default();
                 let z = model::event_indicators(&p, &model::rest_state(&Inputs::default()));
-                let k = model::EVENT_INDICATOR_NAMES.iter().position(|n| *n == info.name);
+                let k = model::EVENT_INDICATOR_NAMES
+                    .iter()
+                    .position(|n| *n == info.name);
                 assert_eq!(v.get_real(info.vr).unwrap(), z[k.unwrap()], "{}", info.name);
             }
             (VarType::Real, Start::None) => {
@@ -537,7 +541,11 @@ fn fixed_parameters_are_refused_after_initialisation_but_the_setting_is_tunable(
     assert_eq!(v.sim().unwrap().params().yo, want);
     // yo itself is calculated: never set.
     let e = v.set_real(md::VR_yo, 3e-3, Phase::Running).unwrap_err();
-    assert!(e.message.contains("p_set") && e.message.contains("yo_screw"), "{}", e.message);
+    assert!(
+        e.message.contains("p_set") && e.message.contains("yo_screw"),
+        "{}",
+        e.message
+    );
     assert_eq!(v.sim().unwrap().params().yo, want);
 }
 
@@ -555,7 +563,9 @@ fn the_set_pressure_pair_is_checked_as_a_pair() {
     for (&r, &x) in vr.iter().zip(&values) {
         copy.set_real(r, x, Phase::Running).unwrap();
     }
-    let want = set_pressure::solve_for(&ParamValues::default(), 120e5, 1e-3).unwrap().yo;
+    let want = set_pressure::solve_for(&ParamValues::default(), 120e5, 1e-3)
+        .unwrap()
+        .yo;
     assert_eq!(copy.sim().unwrap().params().yo, want);
     // An unreachable pair: refused at its last value, nothing changes.
     let bad = [2e5, 1e-3];
@@ -568,8 +578,10 @@ fn the_set_pressure_pair_is_checked_as_a_pair() {
 #[test]
 fn the_screw_route_sets_yo_directly() {
     let mut v = instantiated();
-    v.set_boolean(md::VR_set_by_screw, true, Phase::Instantiated).unwrap();
-    v.set_real(md::VR_yo_screw, 3e-3, Phase::Instantiated).unwrap();
+    v.set_boolean(md::VR_set_by_screw, true, Phase::Instantiated)
+        .unwrap();
+    v.set_real(md::VR_yo_screw, 3e-3, Phase::Instantiated)
+        .unwrap();
     // p_set is ignored by the screw route, even an unreachable one.
     v.set_real(md::VR_p_set, 2e5, Phase::Instantiated).unwrap();
     assert_eq!(v.get_real(md::VR_yo).unwrap(), 3e-3);
@@ -578,7 +590,9 @@ fn the_screw_route_sets_yo_directly() {
     assert_eq!(v.sim().unwrap().params().yo, 3e-3);
     v.set_real(md::VR_yo_screw, 3.5e-3, Phase::Running).unwrap();
     assert_eq!(v.sim().unwrap().params().yo, 3.5e-3);
-    let e = v.set_real(md::VR_yo_screw, 0.03, Phase::Running).unwrap_err();
+    let e = v
+        .set_real(md::VR_yo_screw, 0.03, Phase::Running)
+        .unwrap_err();
     assert!(e.message.contains("yo_screw"), "{}", e.message);
     assert_eq!(v.sim().unwrap().params().yo, 3.5e-3);
 }
@@ -589,15 +603,23 @@ fn an_unreachable_set_pressure_fails_initialisation_and_a_high_one_warns() {
     v.set_real(md::VR_p_set, 3e5, Phase::Instantiated).unwrap();
     v.enter_initialization().unwrap();
     let e = v.exit_initialization().unwrap_err();
-    assert!(e.message.contains("p_set") && e.message.contains("bar"), "{}", e.message);
+    assert!(
+        e.message.contains("p_set") && e.message.contains("bar"),
+        "{}",
+        e.message
+    );
     let mut v = instantiated();
-    v.set_real(md::VR_p_set, 400e5, Phase::Instantiated).unwrap();
+    v.set_real(md::VR_p_set, 400e5, Phase::Instantiated)
+        .unwrap();
     let w = v.take_warning().expect("a warning above the rating");
     assert!(w.contains("315") && w.contains("400"), "{w}");
     assert_eq!(v.take_warning(), None);
-    v.set_real(md::VR_p_set, 300e5, Phase::Instantiated).unwrap();
+    v.set_real(md::VR_p_set, 300e5, Phase::Instantiated)
+        .unwrap();
     assert_eq!(v.take_warning(), None);
-    let e = v.set_real(md::VR_p_set, 700e5, Phase::Instantiated).unwrap_err();
+    let e = v
+        .set_real(md::VR_p_set, 700e5, Phase::Instantiated)
+        .unwrap_err();
     assert!(e.message.contains("p_set"), "{}", e.message);
     assert_eq!(v.take_warning(), None);
 }
@@ -615,7 +637,10 @@ fn model_exchange_takes_the_setting_in_event_mode_only() {
         "{}",
         e.message
     );
-    assert_eq!(v.get_real(md::VR_p_set).unwrap(), ParamValues::default().p_set);
+    assert_eq!(
+        v.get_real(md::VR_p_set).unwrap(),
+        ParamValues::default().p_set
+    );
     v.set_real(md::VR_av, 1e-5, Phase::ContinuousTime).unwrap();
     v.set_real(md::VR_p_set, 150e5, Phase::Running).unwrap();
     assert_eq!(v.get_real(md::VR_p_set).unwrap(), 150e5);
@@ -854,7 +879,10 @@ fn a_negative_pump_flow_warns_once_of_cavitation_and_runs_on() {
     }
     assert_eq!(warnings.len(), 1, "{warnings:?}");
     let w = &warnings[0];
-    assert!(w.contains("P = ") && w.contains("cavitate") && w.contains("Qp"), "{w}");
+    assert!(
+        w.contains("P = ") && w.contains("cavitate") && w.contains("Qp"),
+        "{w}"
+    );
     assert!(v.get_real(md::VR_P).unwrap() < -1e5);
     // Within the validity: no warning.
     let mut ok = running();

@@ -335,7 +335,11 @@ impl Valve {
     fn running_yo(&self, name: &str, candidate: &ParamValues) -> Result<Option<f64>, ModelError> {
         let pair = name == "p_set" || name == "Q_set";
         if self.set_by_screw {
-            return Ok(Some(if name == "yo_screw" { candidate.yo_screw } else { self.params.yo }));
+            return Ok(Some(if name == "yo_screw" {
+                candidate.yo_screw
+            } else {
+                self.params.yo
+            }));
         }
         if !pair {
             return Ok(Some(self.params.yo));

@@ -212,7 +212,8 @@ impl Valve {
     /// [`P_VALID_MIN`], a warning naming it and the likely cause.
     #[inline]
     pub(super) fn check_validity(&mut self, t: f64, x: &State, u: &Inputs) {
-        if self.cavitation_warned || !(x[0] < P_VALID_MIN || x[1] < P_VALID_MIN || x[2] < P_VALID_MIN)
+        if self.cavitation_warned
+            || !(x[0] < P_VALID_MIN || x[1] < P_VALID_MIN || x[2] < P_VALID_MIN)
         {
             return;
         }
@@ -229,9 +230,15 @@ impl Valve {
             return;
         };
         let cause = if u.Qp < 0.0 {
-            format!("the pump flow Qp = {:.4e} m3/s is negative: the pump draws oil out of the valve", u.Qp)
+            format!(
+                "the pump flow Qp = {:.4e} m3/s is negative: the pump draws oil out of the valve",
+                u.Qp
+            )
         } else if u.Pt < P_VALID_MIN {
-            format!("the tank pressure Pt = {:.2} bar is below vacuum", u.Pt / 1e5)
+            format!(
+                "the tank pressure Pt = {:.2} bar is below vacuum",
+                u.Pt / 1e5
+            )
         } else {
             "the valve opened to tank faster than the pump refills it".to_string()
         };

@@ -105,8 +105,21 @@ pub fn outputs_generic<S: Scalar>(
     u: &[S; N_INPUTS],
 ) -> [S; N_OUTPUTS] {
     let f = flows(p, x, u);
-    let (x_lift, y_lift) = (x[idx::X].clamp_re(0.0, p.xmax), x[idx::Y].clamp_re(0.0, p.ymax));
-    [f.Q1, f.Q2, f.Qv, f.Qts, f.Qtp, f.Ql, f.Qts + f.Qtp + f.Ql, x_lift, y_lift]
+    let (x_lift, y_lift) = (
+        x[idx::X].clamp_re(0.0, p.xmax),
+        x[idx::Y].clamp_re(0.0, p.ymax),
+    );
+    [
+        f.Q1,
+        f.Q2,
+        f.Qv,
+        f.Qts,
+        f.Qtp,
+        f.Ql,
+        f.Qts + f.Qtp + f.Ql,
+        x_lift,
+        y_lift,
+    ]
 }
 
 #[inline(always)]

@@ -29,4 +29,7 @@ pub use state::{
     N_OUTPUT_STATES, N_STATES, STATE_NAMES,
 };
 pub use steady::{steady_init, SteadyError};
-pub use variables::{EVENT_INDICATOR_NAMES, FLAGS, P_SET_MAX, Q_SET_DEFAULT, Q_SET_MAX, RATED_PRESSURE, YO_DEFAULT, YO_MAX};
+pub use variables::{
+    EVENT_INDICATOR_NAMES, FLAGS, P_SET_MAX, Q_SET_DEFAULT, Q_SET_MAX, RATED_PRESSURE, YO_DEFAULT,
+    YO_MAX,
+};

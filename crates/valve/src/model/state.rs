@@ -64,7 +64,14 @@ impl Outputs {
     #[must_use]
     pub fn to_array(&self) -> [f64; FLOW_NAMES.len()] {
         [
-            self.Q1, self.Q2, self.Qv, self.Qts, self.Qtp, self.Ql, self.Qrv, self.x_lift,
+            self.Q1,
+            self.Q2,
+            self.Qv,
+            self.Qts,
+            self.Qtp,
+            self.Ql,
+            self.Qrv,
+            self.x_lift,
             self.y_lift,
         ]
     }

@@ -10,7 +10,9 @@
 #![allow(non_snake_case)]
 
 mod figures;
-pub use figures::{pinned_s1, s1_figures, s2_figures, PinnedS1, S1Figures, S2Figures, PINNED_S1_JSON};
+pub use figures::{
+    pinned_s1, s1_figures, s2_figures, PinnedS1, S1Figures, S2Figures, PINNED_S1_JSON,
+};
 
 use crate::model::{Inputs, Outputs, Params, State};
 use crate::simulator::ValveSim;
@@ -192,8 +194,7 @@ fn sample(sim: &ValveSim) -> Sample {
 }
 
 /// CSV column names, all SI.
-pub const CSV_HEADER: &str =
-    "t,P,P1,P2,x,vx,y,vy,z,Q1,Q2,Qv,Qts,Qtp,Ql,Qrv,x_lift,y_lift,av,Qp,Pt";
+pub const CSV_HEADER: &str = "t,P,P1,P2,x,vx,y,vy,z,Q1,Q2,Qv,Qts,Qtp,Ql,Qrv,x_lift,y_lift,av,Qp,Pt";
 
 /// Write a trajectory as CSV (SI units, header [`CSV_HEADER`]).
 pub fn write_csv(traj: &Trajectory, mut w: impl Write) -> std::io::Result<()> {
@@ -202,8 +203,7 @@ pub fn write_csv(traj: &Trajectory, mut w: impl Write) -> std::io::Result<()> {
         let o = &s.out;
         write!(w, "{:e}", s.t)?;
         for v in s.x.iter().chain(&[
-            o.Q1, o.Q2, o.Qv, o.Qts, o.Qtp, o.Ql, o.Qrv, o.x_lift, o.y_lift, s.u.av, s.u.Qp,
-            s.u.Pt,
+            o.Q1, o.Q2, o.Qv, o.Qts, o.Qtp, o.Ql, o.Qrv, o.x_lift, o.y_lift, s.u.av, s.u.Qp, s.u.Pt,
         ]) {
             write!(w, ",{v:e}")?;
         }

@@ -30,8 +30,14 @@ fn any_parameter_set_its_own_yo_the_default_setting() {
     };
     let s = compute(&Params::new(v).expect("valid"), &Config::screening());
     // Its set pressure is the one that solves back to its yo.
-    let back = valve::datasheet::set_pressure::solve_for(&v, s.setting, v.Q_set).expect("reachable");
-    assert!((back.yo / 3e-3 - 1.0).abs() < 1e-9, "yo {} from p_set {}", back.yo, s.setting);
+    let back =
+        valve::datasheet::set_pressure::solve_for(&v, s.setting, v.Q_set).expect("reachable");
+    assert!(
+        (back.yo / 3e-3 - 1.0).abs() < 1e-9,
+        "yo {} from p_set {}",
+        back.yo,
+        s.setting
+    );
     // The p-Q settings are those of the config, whatever yo is.
     let settings: Vec<f64> = s
         .characteristics

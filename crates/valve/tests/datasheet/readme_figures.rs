@@ -72,7 +72,10 @@ fn the_readme_data_sheet_table_is_the_computed_data_sheet() {
     );
 
     let t1 = s.s1.as_ref().expect("S1");
-    assert!(t1.pilot_first(), "docs/DATASHEET.md: the pilot lifts first in S1");
+    assert!(
+        t1.pilot_first(),
+        "docs/DATASHEET.md: the pilot lifts first in S1"
+    );
     check(
         "S1 (30 L/min",
         &[
@@ -86,9 +89,14 @@ fn the_readme_data_sheet_table_is_the_computed_data_sheet() {
         ],
     );
     // Settled before the closing ramp ends reads "before", after it "after".
-    let word = if t1.settle_after_shut < 0.0 { "before the DCV" } else { "after the DCV" };
+    let word = if t1.settle_after_shut < 0.0 {
+        "before the DCV"
+    } else {
+        "after the DCV"
+    };
     assert!(
-        DOC.lines().any(|l| l.starts_with("| S1 (30 L/min") && l.contains(word)),
+        DOC.lines()
+            .any(|l| l.starts_with("| S1 (30 L/min") && l.contains(word)),
         "docs/DATASHEET.md's S1 row should say {word:?}"
     );
     let t3 = s.s3.as_ref().expect("S3 computed").as_ref().expect("S3");

@@ -15,9 +15,30 @@ fn variants() -> Vec<(&'static str, ParamValues)> {
     let d = ParamValues::default();
     vec![
         ("defaults", d),
-        ("orifices d1 0.8 mm, d2 1.2 mm", ParamValues { d1: 0.8e-3, d2: 1.2e-3, ..d }),
-        ("pilot spring 30 kN/m, seat 3.5 mm", ParamValues { ky: 30e3, dp: 3.5e-3, ..d }),
-        ("piston 22 mm, main spring 12 kN/m", ParamValues { Ds: 22e-3, kx: 12e3, ..d }),
+        (
+            "orifices d1 0.8 mm, d2 1.2 mm",
+            ParamValues {
+                d1: 0.8e-3,
+                d2: 1.2e-3,
+                ..d
+            },
+        ),
+        (
+            "pilot spring 30 kN/m, seat 3.5 mm",
+            ParamValues {
+                ky: 30e3,
+                dp: 3.5e-3,
+                ..d
+            },
+        ),
+        (
+            "piston 22 mm, main spring 12 kN/m",
+            ParamValues {
+                Ds: 22e-3,
+                kx: 12e3,
+                ..d
+            },
+        ),
     ]
 }
 
@@ -71,7 +92,9 @@ fn unreachable_set_pressures_name_the_reachable_range() {
         println!("{msg}");
         let (rlo, rhi) = (e.range.0.expect("low end"), e.range.1.expect("high end"));
         assert!((rlo - lo).abs() < 1e-6 * lo && (rhi - hi).abs() < 1e-6 * hi);
-        assert!(msg.contains(&format!("{:.2}", lo / BAR)) && msg.contains(&format!("{:.2}", hi / BAR)));
+        assert!(
+            msg.contains(&format!("{:.2}", lo / BAR)) && msg.contains(&format!("{:.2}", hi / BAR))
+        );
     }
     // A valve that chatters at its set point has none: the first set's pilot at 315 bar.
     let first = valve::model::FIRST_SET;

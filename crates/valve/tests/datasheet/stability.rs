@@ -361,9 +361,8 @@ fn first_set_settles_at_2_mm_and_cycles_from_2_5_mm_at_30_lpm() {
     let p = Params::new(first_set()).expect("valid");
     let setting = |yo: f64| p.ky * yo / p.aP0();
     let by = SetBy::PilotBalance;
-    let zeta = |yo: f64| {
-        stability::row_by(&p, by, setting(yo), &[30.0 * LPM]).expect("row")[0].zeta()
-    };
+    let zeta =
+        |yo: f64| stability::row_by(&p, by, setting(yo), &[30.0 * LPM]).expect("row")[0].zeta();
     let (z2, z25, z3) = (zeta(2.0e-3), zeta(2.5e-3), zeta(3.0e-3));
     // Where the damping ratio crosses zero, by bisection on yo.
     let (mut lo, mut hi) = (2.0e-3, 2.5e-3);

@@ -132,7 +132,10 @@ fn t6_default_setting_is_100_bar_and_the_default_run_relieves_a_little_above() {
     // The default set pressure, and the default yo is the one that gives it.
     assert_eq!(v.p_set, 100.0 * BAR);
     let setting = sheet().setting;
-    assert!((setting / BAR - 100.0).abs() < 1e-6, "set pressure {setting}");
+    assert!(
+        (setting / BAR - 100.0).abs() < 1e-6,
+        "set pressure {setting}"
+    );
     let t = sheet().s1.as_ref().expect("S1 runs");
     println!("S1 relieves at {:.2} bar", t.p_steady / BAR);
     assert!(t.p_steady > setting && t.p_steady < 1.10 * setting);

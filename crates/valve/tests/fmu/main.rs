@@ -72,11 +72,7 @@ fn default_experiment_relieves_at_the_relief_pressure() {
     // Regression pin: the model's own S1 figure (tests/pinned/s1_default.json: Radau5 of the
     // same equations), it catches a change, not a wrong equation (docs/CLAIMS.md).
     let pin = scenario::pinned_s1().P;
-    assert!(
-        (P - pin).abs() < 0.005 * pin,
-        "P = {} bar",
-        P / BAR
-    );
+    assert!((P - pin).abs() < 0.005 * pin, "P = {} bar", P / BAR);
 }
 
 #[test]
@@ -190,15 +186,18 @@ fn p_set_tuned_during_the_run_moves_the_relief_pressure() {
 fn s1_held(h: f64, realtime: bool, rtol: f64) -> (Vec<f64>, Vec<rodas::solver::Stats>) {
     let mut v = Valve::new();
     v.setup_experiment(Some(rtol), 0.0, None).unwrap();
-    v.set_boolean(md::VR_realtime, realtime, Phase::Instantiated).unwrap();
+    v.set_boolean(md::VR_realtime, realtime, Phase::Instantiated)
+        .unwrap();
     v.enter_initialization().unwrap();
-    v.set_real(VR_av, scenario::s1_inputs(0.0).av, Phase::Initialization).unwrap();
+    v.set_real(VR_av, scenario::s1_inputs(0.0).av, Phase::Initialization)
+        .unwrap();
     v.exit_initialization().unwrap();
     let n = (scenario::S1_END / h).round() as usize;
     let (mut p, mut stats) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for k in 0..n {
         let t = k as f64 * h;
-        v.set_real(VR_av, scenario::s1_inputs(t).av, Phase::Running).unwrap();
+        v.set_real(VR_av, scenario::s1_inputs(t).av, Phase::Running)
+            .unwrap();
         v.do_step(t, h).unwrap();
         p.push(v.get_real(VR_P).unwrap());
         stats.push(v.sim().unwrap().stats());
@@ -214,7 +213,14 @@ fn realtime_steps_cost_the_same_bounded_work_and_stay_within_a_bar() {
     let h = 1e-4;
     let (p, stats) = s1_held(h, true, 1e-6);
     let per_call = |k: usize| {
-        let (a, b) = (if k == 0 { rodas::solver::Stats::default() } else { stats[k - 1] }, stats[k]);
+        let (a, b) = (
+            if k == 0 {
+                rodas::solver::Stats::default()
+            } else {
+                stats[k - 1]
+            },
+            stats[k],
+        );
         (
             b.steps - a.steps,
             b.rejected - a.rejected,
@@ -225,7 +231,10 @@ fn realtime_steps_cost_the_same_bounded_work_and_stay_within_a_bar() {
     };
     let first = per_call(0);
     println!("per 1e-4 s call: (steps, rejected, RHS, Jacobians, factorisations) = {first:?}");
-    assert_eq!(first.0, (h / valve::simulator::REALTIME_STEP).round() as u64);
+    assert_eq!(
+        first.0,
+        (h / valve::simulator::REALTIME_STEP).round() as u64
+    );
     assert_eq!(first.1, 0);
     for k in 0..stats.len() {
         assert_eq!(per_call(k), first, "call {k} at t = {} s", k as f64 * h);
@@ -236,6 +245,9 @@ fn realtime_steps_cost_the_same_bounded_work_and_stay_within_a_bar() {
         .zip(&reference)
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
-    println!("realtime S1 at 1e-4 s: max |P - P_ref| = {:.4} bar", worst / BAR);
+    println!(
+        "realtime S1 at 1e-4 s: max |P - P_ref| = {:.4} bar",
+        worst / BAR
+    );
     assert!(worst < 1.0 * BAR, "max |dP| = {} bar", worst / BAR);
 }

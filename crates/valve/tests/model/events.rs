@@ -74,32 +74,113 @@ fn each_indicator_is_zero_where_the_right_hand_side_kinks() {
     // (indicator, state near its zero, direction, span of the search, h)
     let cases: [(&str, State, State, f64, f64); 13] = [
         // leaving the seat (no contact force either side): the clamp of as(x)
-        ("ei_x_seat", state(0.0, 0.01, y_in, 0.0), unit(idx::X), 1e-6, 1e-9),
+        (
+            "ei_x_seat",
+            state(0.0, 0.01, y_in, 0.0),
+            unit(idx::X),
+            1e-6,
+            1e-9,
+        ),
         // arriving at the seat: the contact force jumps in
-        ("ei_x_seat", state(0.0, -0.01, y_in, 0.0), unit(idx::X), 1e-6, 1e-9),
+        (
+            "ei_x_seat",
+            state(0.0, -0.01, y_in, 0.0),
+            unit(idx::X),
+            1e-6,
+            1e-9,
+        ),
         // seated, vx across -x kc / cx: the seat force's max(0, ..) kinks
-        ("ei_x_seat_force", state(-1e-6, 0.02, y_in, 0.0), unit(idx::VX), 0.01, 1e-7),
-        ("ei_x_stroke", state(xmax, -0.01, y_in, 0.0), unit(idx::X), 1e-6, 1e-9),
-        ("ei_x_stroke", state(xmax, 0.01, y_in, 0.0), unit(idx::X), 1e-6, 1e-9),
-        ("ei_x_stroke_force", state(xmax + 1e-6, -0.02, y_in, 0.0), unit(idx::VX), 0.01, 1e-7),
-        ("ei_y_seat", state(x_in, 0.0, 0.0, 0.01), unit(idx::Y), 1e-6, 1e-10),
-        ("ei_y_seat", state(x_in, 0.0, 0.0, -0.01), unit(idx::Y), 1e-6, 1e-10),
-        ("ei_y_seat_force", state(x_in, 0.0, -1e-6, 0.1), unit(idx::VY), 0.05, 1e-6),
-        ("ei_y_stroke", state(x_in, 0.0, ymax, -0.01), unit(idx::Y), 1e-6, 1e-10),
-        ("ei_y_stroke", state(x_in, 0.0, ymax, 0.01), unit(idx::Y), 1e-6, 1e-10),
-        ("ei_y_stroke_force", state(x_in, 0.0, ymax + 1e-6, -0.1), unit(idx::VY), 0.05, 1e-6),
+        (
+            "ei_x_seat_force",
+            state(-1e-6, 0.02, y_in, 0.0),
+            unit(idx::VX),
+            0.01,
+            1e-7,
+        ),
+        (
+            "ei_x_stroke",
+            state(xmax, -0.01, y_in, 0.0),
+            unit(idx::X),
+            1e-6,
+            1e-9,
+        ),
+        (
+            "ei_x_stroke",
+            state(xmax, 0.01, y_in, 0.0),
+            unit(idx::X),
+            1e-6,
+            1e-9,
+        ),
+        (
+            "ei_x_stroke_force",
+            state(xmax + 1e-6, -0.02, y_in, 0.0),
+            unit(idx::VX),
+            0.01,
+            1e-7,
+        ),
+        (
+            "ei_y_seat",
+            state(x_in, 0.0, 0.0, 0.01),
+            unit(idx::Y),
+            1e-6,
+            1e-10,
+        ),
+        (
+            "ei_y_seat",
+            state(x_in, 0.0, 0.0, -0.01),
+            unit(idx::Y),
+            1e-6,
+            1e-10,
+        ),
+        (
+            "ei_y_seat_force",
+            state(x_in, 0.0, -1e-6, 0.1),
+            unit(idx::VY),
+            0.05,
+            1e-6,
+        ),
+        (
+            "ei_y_stroke",
+            state(x_in, 0.0, ymax, -0.01),
+            unit(idx::Y),
+            1e-6,
+            1e-10,
+        ),
+        (
+            "ei_y_stroke",
+            state(x_in, 0.0, ymax, 0.01),
+            unit(idx::Y),
+            1e-6,
+            1e-10,
+        ),
+        (
+            "ei_y_stroke_force",
+            state(x_in, 0.0, ymax + 1e-6, -0.1),
+            unit(idx::VY),
+            0.05,
+            1e-6,
+        ),
         // P1 across 0 with the piston sliding (the friction fc max(P1, 0) z / delta, z at
         // the end of its band)
-        ("ei_P1", {
-            let mut s = state(x_in, 1e-3, y_in, 0.0);
-            s[idx::P1] = 0.0;
-            s[idx::Z] = p.delta;
-            s
-        }, unit(idx::P1), 1e3, 100.0),
+        (
+            "ei_P1",
+            {
+                let mut s = state(x_in, 1e-3, y_in, 0.0);
+                s[idx::P1] = 0.0;
+                s[idx::Z] = p.delta;
+                s
+            },
+            unit(idx::P1),
+            1e3,
+            100.0,
+        ),
     ];
     let mut covered = [false; N_EVENT_INDICATORS];
     for (name, s, d, span, h) in cases {
-        let i = EVENT_INDICATOR_NAMES.iter().position(|n| *n == name).unwrap();
+        let i = EVENT_INDICATOR_NAMES
+            .iter()
+            .position(|n| *n == name)
+            .unwrap();
         covered[i] = true;
         let t0 = zero_along(&p, &s, &d, i, span);
         let at = second_difference(&p, &u, &s, &d, t0, h);
@@ -118,7 +199,10 @@ fn each_indicator_is_zero_where_the_right_hand_side_kinks() {
              second differences there {at:?}\n3 h left {left:?}\n3 h right {right:?}"
         );
     }
-    assert!(covered.iter().all(|&c| c), "an indicator without a case: {covered:?}");
+    assert!(
+        covered.iter().all(|&c| c),
+        "an indicator without a case: {covered:?}"
+    );
 }
 
 /// An indicator of a stop's force is negative exactly where the stop pushes
@@ -131,9 +215,25 @@ fn each_indicator_is_negative_exactly_beyond_its_kink() {
     let p = Params::default();
     let (xmax, ymax) = (p.xmax, p.ymax);
     let lifts = |max: f64| {
-        [-1e-4, -1e-6, -1e-8, 0.0, 1e-8, 1e-6, 1e-4, 0.5 * max, max - 1e-6, max, max + 1e-8, max + 1e-6, max + 1e-4]
+        [
+            -1e-4,
+            -1e-6,
+            -1e-8,
+            0.0,
+            1e-8,
+            1e-6,
+            1e-4,
+            0.5 * max,
+            max - 1e-6,
+            max,
+            max + 1e-8,
+            max + 1e-6,
+            max + 1e-4,
+        ]
     };
-    let speeds = [-10.0, -0.5, -0.02, -1e-3, -1e-6, 0.0, 1e-6, 1e-3, 0.02, 0.5, 10.0];
+    let speeds = [
+        -10.0, -0.5, -0.02, -1e-3, -1e-6, 0.0, 1e-6, 1e-3, 0.02, 0.5, 10.0,
+    ];
     let mut checked = 0;
     for q in lifts(xmax) {
         for v in speeds {
@@ -141,8 +241,18 @@ fn each_indicator_is_negative_exactly_beyond_its_kink() {
             let f: f64 = stop(q, v, 0.0, xmax, p.kc, 2.0 * p.zc * (p.kc * p.ms).sqrt());
             assert_eq!(z[0] < 0.0, q < 0.0, "x {q}");
             assert_eq!(z[2] < 0.0, q > xmax, "x {q}");
-            assert_eq!(z[1] < 0.0, f > 0.0, "seat force at x {q}, vx {v}: {f}, indicator {}", z[1]);
-            assert_eq!(z[3] < 0.0, f < 0.0, "stroke force at x {q}, vx {v}: {f}, indicator {}", z[3]);
+            assert_eq!(
+                z[1] < 0.0,
+                f > 0.0,
+                "seat force at x {q}, vx {v}: {f}, indicator {}",
+                z[1]
+            );
+            assert_eq!(
+                z[3] < 0.0,
+                f < 0.0,
+                "stroke force at x {q}, vx {v}: {f}, indicator {}",
+                z[3]
+            );
             checked += 1;
         }
     }
@@ -152,8 +262,18 @@ fn each_indicator_is_negative_exactly_beyond_its_kink() {
             let f: f64 = stop(q, v, 0.0, ymax, p.kc, 2.0 * p.zc * (p.kc * p.my).sqrt());
             assert_eq!(z[4] < 0.0, q < 0.0, "y {q}");
             assert_eq!(z[6] < 0.0, q > ymax, "y {q}");
-            assert_eq!(z[5] < 0.0, f > 0.0, "seat force at y {q}, vy {v}: {f}, indicator {}", z[5]);
-            assert_eq!(z[7] < 0.0, f < 0.0, "stroke force at y {q}, vy {v}: {f}, indicator {}", z[7]);
+            assert_eq!(
+                z[5] < 0.0,
+                f > 0.0,
+                "seat force at y {q}, vy {v}: {f}, indicator {}",
+                z[5]
+            );
+            assert_eq!(
+                z[7] < 0.0,
+                f < 0.0,
+                "stroke force at y {q}, vy {v}: {f}, indicator {}",
+                z[7]
+            );
             checked += 1;
         }
     }

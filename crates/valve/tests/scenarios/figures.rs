@@ -49,7 +49,11 @@ fn s1_figures_of_the_defaults_match_the_documented_ones() {
     near("x steady [m]", f.x, pin.x, 0.01);
     near("y steady [m]", f.y, pin.y, 0.01);
     near("peak P [Pa]", f.p_peak, pin.p_peak, 0.001);
-    assert!((f.t_peak - pin.t_peak).abs() <= 2e-4, "peak at {} s", f.t_peak);
+    assert!(
+        (f.t_peak - pin.t_peak).abs() <= 2e-4,
+        "peak at {} s",
+        f.t_peak
+    );
     assert!(
         (f.t_settle - pin.t_settle).abs() <= 2e-4,
         "2 % settling at {} s",
