@@ -167,9 +167,16 @@ pub(crate) struct Objects<'a> {
 }
 
 impl<'a> Objects<'a> {
-    /// None created yet.
-    pub(crate) fn new(cv: &'a Cvode) -> Self {
-        Objects {
+    /// The context, the state vector `y`, the dense matrix and the absolute
+    /// tolerances `atol_i = rtol * nominal_i` for `n` states; the linear solver and
+    /// CVODE's memory are the caller's to create.
+    pub(crate) fn with_vectors(
+        cv: &'a Cvode,
+        n: usize,
+        rtol: Real,
+        nominals: impl IntoIterator<Item = f64>,
+    ) -> Result<Self, String> {
+        let mut o = Objects {
             cv,
             ctx: std::ptr::null_mut(),
             y: std::ptr::null_mut(),
@@ -177,7 +184,24 @@ impl<'a> Objects<'a> {
             a: std::ptr::null_mut(),
             ls: std::ptr::null_mut(),
             mem: std::ptr::null_mut(),
+        };
+        unsafe {
+            ok(
+                (cv.SUNContext_Create)(std::ptr::null_mut(), &mut o.ctx),
+                "SUNContext_Create",
+            )?;
+            o.y = (cv.N_VNew_Serial)(n as Index, o.ctx);
+            o.atol = (cv.N_VNew_Serial)(n as Index, o.ctx);
+            o.a = (cv.SUNDenseMatrix)(n as Index, n as Index, o.ctx);
+            if o.y.is_null() || o.atol.is_null() || o.a.is_null() {
+                return Err("N_VNew_Serial / SUNDenseMatrix failed".into());
+            }
+            let atol = std::slice::from_raw_parts_mut((cv.N_VGetArrayPointer)(o.atol), n);
+            for (a, nom) in atol.iter_mut().zip(nominals) {
+                *a = rtol * nom;
+            }
         }
+        Ok(o)
     }
 }
 
@@ -242,7 +266,7 @@ pub fn run(
 ) -> Result<(Elapsed, Stats), String> {
     let inst = Instance::new(api, fmi2Type::fmi2ModelExchange, sc, None)?;
     let c = inst.c;
-    let mut o = Objects::new(cv);
+    let mut o = Objects::with_vectors(cv, NX, rtol, opts.nominals.values())?;
     let user = UserData {
         api,
         c,
@@ -254,23 +278,9 @@ pub fn run(
     out.reserve(n + 1);
     let mut stats = Stats::default();
     unsafe {
-        ok(
-            (cv.SUNContext_Create)(std::ptr::null_mut(), &mut o.ctx),
-            "SUNContext_Create",
-        )?;
-        o.y = (cv.N_VNew_Serial)(NX as Index, o.ctx);
-        o.atol = (cv.N_VNew_Serial)(NX as Index, o.ctx);
-        o.a = (cv.SUNDenseMatrix)(NX as Index, NX as Index, o.ctx);
-        if o.y.is_null() || o.atol.is_null() || o.a.is_null() {
-            return Err("N_VNew_Serial / SUNDenseMatrix failed".into());
-        }
         // Raw pointers, not slices: CVODE writes y behind our back.
         let y = (cv.N_VGetArrayPointer)(o.y);
         let pressures = || [*y, *y.add(1), *y.add(2)];
-        let atol = std::slice::from_raw_parts_mut((cv.N_VGetArrayPointer)(o.atol), NX);
-        for (a, nom) in atol.iter_mut().zip(opts.nominals.values()) {
-            *a = rtol * nom;
-        }
 
         let t0 = Timer::start();
         inst.check(

@@ -138,28 +138,14 @@ pub fn run(
         data: cv.N_VGetArrayPointer,
         matrix: cv.SUNDenseMatrix_Data,
     };
-    let mut o = Objects::new(cv);
+    let mut o = Objects::with_vectors(cv, N_STATES, rtol, nominals.values())?;
     let n = sc.n_steps();
     out.clear();
     out.reserve(n + 1);
     let mut stats = Stats::default();
     unsafe {
-        ok(
-            (cv.SUNContext_Create)(std::ptr::null_mut(), &mut o.ctx),
-            "SUNContext_Create",
-        )?;
-        o.y = (cv.N_VNew_Serial)(N_STATES as Index, o.ctx);
-        o.atol = (cv.N_VNew_Serial)(N_STATES as Index, o.ctx);
-        o.a = (cv.SUNDenseMatrix)(N_STATES as Index, N_STATES as Index, o.ctx);
-        if o.y.is_null() || o.atol.is_null() || o.a.is_null() {
-            return Err("N_VNew_Serial / SUNDenseMatrix failed".into());
-        }
         let y = (cv.N_VGetArrayPointer)(o.y);
         let pressures = || [*y.add(idx::P), *y.add(idx::P1), *y.add(idx::P2)];
-        let atol = std::slice::from_raw_parts_mut((cv.N_VGetArrayPointer)(o.atol), N_STATES);
-        for (a, nom) in atol.iter_mut().zip(nominals.values()) {
-            *a = rtol * nom;
-        }
         let x0 = model::rest_state(&user.u);
         std::slice::from_raw_parts_mut(y, N_STATES).copy_from_slice(x0.as_slice());
         out.push(pressures());
