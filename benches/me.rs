@@ -1,6 +1,6 @@
 //! Model Exchange costs through the C API of the release cdylib (loaded with
 //! dlopen by `fmi_host`, as an importer does): one fmi2GetDerivatives, one full state
-//! Jacobian A = d der(x)/dx by 7 fmi2GetDirectionalDerivative calls (one per
+//! Jacobian A = d der(x)/dx by 8 fmi2GetDirectionalDerivative calls (one per
 //! state), and the same model functions called directly (the C layer's
 //! overhead). At the open steady valve (steady_init, DCV closed).
 //!
@@ -88,7 +88,7 @@ fn bench(c: &mut Criterion) {
             black_box(dx[0])
         })
     });
-    g.bench_function("C API: full A by 7 GetDirectionalDerivative", |b| {
+    g.bench_function("C API: full A by 8 GetDirectionalDerivative", |b| {
         b.iter(|| {
             for (j, vr) in STATES.iter().enumerate() {
                 let st = unsafe {
@@ -114,7 +114,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| black_box(model::derivatives(black_box(&p), black_box(&xs), &u)))
     });
     g.bench_function(
-        "direct: model::jacobian (A and B, one Dual<10> pass)",
+        "direct: model::jacobian (A and B, one Dual<11> pass)",
         |b| b.iter(|| black_box(model::jacobian(black_box(&p), black_box(&xs), &u))),
     );
     g.finish();
@@ -266,11 +266,15 @@ fn bench_s1(c: &mut Criterion) {
     let states: Vec<model::State> = xs.iter().map(|x| model::State::from(*x)).collect();
     let mut g = c.benchmark_group("me_s1");
     g.throughput(Throughput::Elements(xs.len() as u64));
+    // The whole vector through `black_box`, as the C path writes all of it
+    // into the importer's array: with only one component used, the compiler
+    // would leave out the work of the others.
     g.bench_function("direct: model::derivatives over S1", |b| {
         b.iter(|| {
             let mut acc = 0.0;
             for x in &states {
-                acc += model::derivatives(black_box(&p), black_box(x), &u)[4];
+                let d = black_box(model::derivatives(black_box(&p), black_box(x), &u));
+                acc += d[4];
             }
             black_box(acc)
         })

@@ -209,6 +209,7 @@ impl Call {
 
     /// The interface the function belongs to.
     #[must_use]
+    #[inline]
     pub const fn interface(self) -> Interface {
         match self {
             Call::EnterEventMode
@@ -237,6 +238,7 @@ impl Call {
     /// The states in which the standard allows this call (the row of the
     /// standard's table). Fatal is in no row.
     #[must_use]
+    #[inline]
     pub const fn legal_states(self) -> StateSet {
         match self {
             Call::GetTypesPlatform | Call::GetVersion => ANY,
@@ -288,6 +290,7 @@ impl Call {
 
 /// Is `call` legal in `state` (the standard's table)?
 #[must_use]
+#[inline]
 pub const fn allowed(call: Call, state: ModelState) -> bool {
     call.legal_states().contains(state)
 }

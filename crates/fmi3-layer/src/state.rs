@@ -171,6 +171,7 @@ const ME_EVALUATION: StateSet = StateSet::of(&[Init, Ev, Ct, Term]);
 impl Call {
     /// The interface the function belongs to.
     #[must_use]
+    #[inline]
     pub const fn interface(self) -> Interface {
         match self {
             Call::InstantiateModelExchange
@@ -195,6 +196,7 @@ impl Call {
 
     /// The states in which the standard allows this call. Fatal is in no set.
     #[must_use]
+    #[inline]
     pub const fn legal_states(self) -> StateSet {
         use Call::*;
         match self {
@@ -245,6 +247,7 @@ impl Call {
 
 /// Is `call` legal in `state`?
 #[must_use]
+#[inline]
 pub const fn allowed(call: Call, state: ModelState) -> bool {
     call.legal_states().contains(state)
 }

@@ -61,13 +61,19 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
             return status;
         }
         match self.model.take_warning() {
-            Some(w) => {
-                self.log
-                    .report(S::Status::WARNING, &format!("{}: {w}", S::call_name(call)));
-                status.max(S::Status::WARNING)
-            }
+            Some(w) => self.report_warning(call, status, &w),
             None => status,
         }
+    }
+
+    /// The model's warning `w` logged, `status` made at least Warning (out of
+    /// line: the calls of an importer's integrator rarely have one).
+    #[cold]
+    #[inline(never)]
+    fn report_warning(&self, call: S::Call, status: S::Status, w: &str) -> S::Status {
+        self.log
+            .report(S::Status::WARNING, &format!("{}: {w}", S::call_name(call)));
+        status.max(S::Status::WARNING)
     }
 
     /// Log a failure of `call` and return its status.

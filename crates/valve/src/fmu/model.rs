@@ -115,6 +115,7 @@ impl FmiModel for Valve {
         Ok(())
     }
 
+    #[inline]
     fn take_warning(&mut self) -> Option<String> {
         self.warning.take()
     }
@@ -255,7 +256,13 @@ impl FmiModel for Valve {
     /// validity: this may be a trial iterate the integrator rejects (see
     /// [`Self::accept_states`]).
     fn set_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        // One pass without an early exit (the common case: all finite), then
+        // the first bad element for the message.
+        let finite = x.iter().fold(true, |all, v| all & v.is_finite());
+        if let Some(i) = (!finite)
+            .then(|| x.iter().position(|v| !v.is_finite()))
+            .flatten()
+        {
             return Err(ModelError::error(format!(
                 "x[{i}] (`{}`) = {}: must be finite",
                 model::STATE_NAMES[i],
