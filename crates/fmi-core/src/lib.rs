@@ -17,6 +17,6 @@ pub mod snapshot;
 pub mod text;
 
 pub use model::{
-    check_experiment, needs_copy, no_precheck, FmiModel, IntermediateAccess, ModelError, Phase,
-    Severity, StepControl, ValueReference,
+    check_experiment, needs_copy, no_precheck, not_at_once, FmiModel, IntermediateAccess,
+    ModelError, Phase, Severity, StepControl, ValueReference,
 };

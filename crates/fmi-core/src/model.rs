@@ -162,6 +162,20 @@ pub trait FmiModel: Clone + Serialize + DeserializeOwned + Send + 'static {
     ) -> Option<Result<(), (usize, ModelError)>> {
         None
     }
+    /// A multi-value set of Reals applied as a whole, where the model can do
+    /// that with fewer steps than value by value: the same checks in the same
+    /// order, the same error for the same value (`Err((i, e))`: value `i`
+    /// refused, the model unchanged), the same model after it. `None`: the
+    /// model does not take this set at once; the layer sets the values one at
+    /// a time.
+    fn set_reals_at_once(
+        &mut self,
+        _vr: &[ValueReference],
+        _values: &[f64],
+        _phase: Phase,
+    ) -> Option<Result<(), (usize, ModelError)>> {
+        None
+    }
     /// A warning that the last successful call left for the host (e.g. a value
     /// accepted outside its rated range, the model leaving its validity): the
     /// layer takes it after every call that succeeded, logs it with category
@@ -395,6 +409,16 @@ pub fn needs_copy(
         Some(Err(refused)) => Err(refused),
         None => Ok(true),
     }
+}
+
+/// The set at once of the value types that are always set value by value.
+pub fn not_at_once<M, T>(
+    _: &mut M,
+    _: &[ValueReference],
+    _: &[T],
+    _: Phase,
+) -> Option<Result<(), (usize, ModelError)>> {
+    None
 }
 
 /// The precheck of the value types whose multi-value sets always go through a copy.

@@ -95,74 +95,86 @@ impl<V> Spec<V> {
 
     /// The rule of this row for `value`; `all` gives the other values for the
     /// rules between rows (checked only when `all` is given).
+    #[inline]
     pub fn check(&self, value: f64, all: Option<&V>) -> Result<(), RuleError> {
-        let fail = |reason: String| {
-            Err(RuleError {
-                name: self.name,
-                value,
-                reason,
-            })
-        };
+        match self.violation(value, all) {
+            None => Ok(()),
+            Some(v) => Err(self.error(value, v)),
+        }
+    }
+
+    /// How `value` breaks the rule, if it does: no message is built (a run
+    /// checks every input it is given; they rarely fail).
+    #[inline]
+    fn violation(&self, value: f64, all: Option<&V>) -> Option<Violation> {
         if !value.is_finite() {
-            return fail("must be finite".into());
+            return Some(Violation::Says("must be finite"));
         }
-        let bad = match self.rule {
+        let says = |bad: bool, what: &'static str| bad.then_some(Violation::Says(what));
+        let own = match self.rule {
             Rule::Finite => None,
-            Rule::Positive | Rule::Below(_) | Rule::Above(_) => {
-                (value <= 0.0).then_some("must be > 0")
-            }
-            Rule::NonNegative => (value < 0.0).then_some("must be >= 0"),
-            Rule::Coefficient => (value <= 0.0 || value > 1.0).then_some("must be in (0, 1]"),
-            Rule::Angle => (value <= 0.0 || value >= std::f64::consts::FRAC_PI_2)
-                .then_some("must be in (0, pi/2)"),
-            Rule::PositiveUpTo(max) => {
-                if value <= 0.0 {
-                    Some("must be > 0")
-                } else if value > max {
-                    return fail(format!("must be <= {max:e}"));
-                } else {
-                    None
-                }
-            }
-            Rule::NonNegativeUpTo(max) => {
-                if value < 0.0 {
-                    Some("must be >= 0")
-                } else if value > max {
-                    return fail(format!("must be <= {max:e}"));
-                } else {
-                    None
-                }
-            }
+            Rule::Positive | Rule::Below(_) | Rule::Above(_) => says(value <= 0.0, "must be > 0"),
+            Rule::NonNegative => says(value < 0.0, "must be >= 0"),
+            Rule::Coefficient => says(value <= 0.0 || value > 1.0, "must be in (0, 1]"),
+            Rule::Angle => says(
+                value <= 0.0 || value >= std::f64::consts::FRAC_PI_2,
+                "must be in (0, pi/2)",
+            ),
+            Rule::PositiveUpTo(max) => says(value <= 0.0, "must be > 0")
+                .or((value > max).then_some(Violation::AboveMax(max))),
+            Rule::NonNegativeUpTo(max) => says(value < 0.0, "must be >= 0")
+                .or((value > max).then_some(Violation::AboveMax(max))),
         };
-        if let Some(reason) = bad {
-            return fail(reason.into());
+        if own.is_some() {
+            return own;
         }
-        let Some(all) = all else { return Ok(()) };
-        let explain = |op: &str, l: &Limit<V>, bound: f64| {
-            let why = if l.why.is_empty() {
-                String::new()
-            } else {
-                format!(" ({})", l.why)
-            };
-            format!("must be {op} {} = {bound:e}{why}", l.formula)
-        };
+        let all = all?;
         match &self.rule {
             Rule::Below(l) => {
                 let bound = (l.value)(all);
-                if value >= bound {
-                    return fail(explain("<", l, bound));
-                }
+                (value >= bound).then_some(Violation::Limit("<", l.formula, l.why, bound))
             }
             Rule::Above(l) => {
                 let bound = (l.value)(all);
-                if value <= bound {
-                    return fail(explain(">", l, bound));
-                }
+                (value <= bound).then_some(Violation::Limit(">", l.formula, l.why, bound))
             }
-            _ => {}
+            _ => None,
         }
-        Ok(())
     }
+
+    /// The error of `value`, which breaks the rule as `v` says.
+    #[cold]
+    #[inline(never)]
+    fn error(&self, value: f64, v: Violation) -> RuleError {
+        let reason = match v {
+            Violation::Says(what) => what.to_owned(),
+            Violation::AboveMax(max) => format!("must be <= {max:e}"),
+            Violation::Limit(op, formula, why, bound) => {
+                let why = if why.is_empty() {
+                    String::new()
+                } else {
+                    format!(" ({why})")
+                };
+                format!("must be {op} {formula} = {bound:e}{why}")
+            }
+        };
+        RuleError {
+            name: self.name,
+            value,
+            reason,
+        }
+    }
+}
+
+/// How a value breaks its row's rule (what [`Spec::check`]'s message says).
+enum Violation {
+    /// A fixed reason, e.g. "must be > 0".
+    Says(&'static str),
+    /// Above the row's largest value.
+    AboveMax(f64),
+    /// On the wrong side (`<` or `>`) of a limit: the operator, the limit's
+    /// formula and why, its value.
+    Limit(&'static str, &'static str, &'static str, f64),
 }
 
 /// A struct of named `f64` values from a table (see the module documentation).

@@ -28,18 +28,42 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
         Ok(S::Status::OK)
     }
 
-    /// Set each value in turn; several at once atomically: on a copy of the
-    /// model, unless `precheck` (see [`FmiModel::precheck_reals`]) vouches for them.
+    /// Set each value in turn; several at once atomically: by the model as a
+    /// whole if `at_once` (see [`FmiModel::set_reals_at_once`]) takes them,
+    /// else on a copy of the model, unless `precheck` (see
+    /// [`FmiModel::precheck_reals`]) vouches for them.
     pub fn set_each<T: Copy>(
         &mut self,
         vr: &[ValueReference],
         values: &[T],
         set: impl Fn(&mut M, ValueReference, T, Phase) -> Result<(), ModelError>,
         precheck: impl Fn(&M, &[ValueReference], &[T], Phase) -> Option<Result<(), (usize, ModelError)>>,
+        at_once: impl Fn(
+            &mut M,
+            &[ValueReference],
+            &[T],
+            Phase,
+        ) -> Option<Result<(), (usize, ModelError)>>,
     ) -> CallResult<S::Status> {
         need_len::<S>(S::VALUES, values.len(), vr.len())?;
         let ph = S::phase(self.state);
         let discard_ok = S::DISCARD_ON_SET;
+        if vr.len() > 1 {
+            let mut taken = false;
+            self.change_model(false, |m| {
+                let Some(done) = at_once(m, vr, values, ph) else {
+                    return Ok(());
+                };
+                taken = true;
+                done.map_err(|(i, e)| {
+                    let r = vr[i];
+                    Failure::model(e, discard_ok, format_args!("vr[{i}] = {r}: "))
+                })
+            })?;
+            if taken {
+                return Ok(S::Status::OK);
+            }
+        }
         let several =
             fmi_core::needs_copy(vr.len(), || precheck(self.current_model(), vr, values, ph))
                 .map_err(|(i, e)| {

@@ -33,13 +33,23 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vr: &[ValueReference], values: &[f64]) -> CallResult {
-        self.core
-            .set_each(vr, values, M::set_real, M::precheck_reals)
+        self.core.set_each(
+            vr,
+            values,
+            M::set_real,
+            M::precheck_reals,
+            M::set_reals_at_once,
+        )
     }
 
     pub fn set_integer(&mut self, vr: &[ValueReference], values: &[i32]) -> CallResult {
-        self.core
-            .set_each(vr, values, M::set_integer, fmi_core::no_precheck)
+        self.core.set_each(
+            vr,
+            values,
+            M::set_integer,
+            fmi_core::no_precheck,
+            fmi_core::not_at_once,
+        )
     }
 
     /// Any non-zero fmi2Boolean is true.
@@ -49,11 +59,17 @@ impl<M: FmiModel> Instance<M> {
             values,
             |m, r, v, ph| m.set_boolean(r, v != fmi2False, ph),
             fmi_core::no_precheck,
+            fmi_core::not_at_once,
         )
     }
 
     pub fn set_string(&mut self, vr: &[ValueReference], values: &[&str]) -> CallResult {
-        self.core
-            .set_each(vr, values, M::set_string, fmi_core::no_precheck)
+        self.core.set_each(
+            vr,
+            values,
+            M::set_string,
+            fmi_core::no_precheck,
+            fmi_core::not_at_once,
+        )
     }
 }

@@ -101,6 +101,12 @@ impl<M: FmiModel> Instance<M> {
         values: &[T],
         set: impl Fn(&mut M, ValueReference, T, Phase) -> Result<(), ModelError>,
         precheck: impl Fn(&M, &[ValueReference], &[T], Phase) -> Option<Result<(), (usize, ModelError)>>,
+        at_once: impl Fn(
+            &mut M,
+            &[ValueReference],
+            &[T],
+            Phase,
+        ) -> Option<Result<(), (usize, ModelError)>>,
     ) -> CallResult {
         need_len("values", values.len(), vr.len())?;
         let access = self.access();
@@ -115,7 +121,7 @@ impl<M: FmiModel> Instance<M> {
                 )));
             }
         }
-        self.core.set_each(vr, values, set, precheck)
+        self.core.set_each(vr, values, set, precheck, at_once)
     }
 
     /// Float64: the model's Reals, and the independent variable.
@@ -130,7 +136,13 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_float64(&mut self, vr: &[ValueReference], values: &[f64]) -> CallResult {
-        self.set_each(vr, values, M::set_real, M::precheck_reals)
+        self.set_each(
+            vr,
+            values,
+            M::set_real,
+            M::precheck_reals,
+            M::set_reals_at_once,
+        )
     }
 
     pub fn get_int32(&self, vr: &[ValueReference], out: &mut [i32]) -> CallResult {
@@ -138,7 +150,13 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_int32(&mut self, vr: &[ValueReference], values: &[i32]) -> CallResult {
-        self.set_each(vr, values, M::set_integer, fmi_core::no_precheck)
+        self.set_each(
+            vr,
+            values,
+            M::set_integer,
+            fmi_core::no_precheck,
+            fmi_core::not_at_once,
+        )
     }
 
     pub fn get_boolean(&self, vr: &[ValueReference], out: &mut [fmi3Boolean]) -> CallResult {
@@ -152,6 +170,7 @@ impl<M: FmiModel> Instance<M> {
             values,
             |m, r, v, ph| m.set_boolean(r, v.is_true(), ph),
             fmi_core::no_precheck,
+            fmi_core::not_at_once,
         )
     }
 
@@ -170,7 +189,13 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn set_string(&mut self, vr: &[ValueReference], values: &[&str]) -> CallResult {
-        self.set_each(vr, values, M::set_string, fmi_core::no_precheck)
+        self.set_each(
+            vr,
+            values,
+            M::set_string,
+            fmi_core::no_precheck,
+            fmi_core::not_at_once,
+        )
     }
 
     /// A type without variables (Float32, the other integer types, Binary):

@@ -137,6 +137,15 @@ impl FmiModel for Valve {
         self.precheck_inputs(vr, values)
     }
 
+    fn set_reals_at_once(
+        &mut self,
+        vr: &[ValueReference],
+        values: &[f64],
+        _phase: Phase,
+    ) -> Option<Result<(), (usize, ModelError)>> {
+        self.set_inputs_at_once(vr, values)
+    }
+
     fn get_integer(&self, vr: ValueReference) -> Result<i32, ModelError> {
         lookup(vr, VarType::Integer).map(|_| 0)
     }

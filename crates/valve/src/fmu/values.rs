@@ -7,7 +7,7 @@ use super::md;
 use super::valve::{solve_yo, Run, Valve, NO_SLOPE};
 use crate::datasheet::set_pressure;
 use crate::model::{
-    self, Inputs, Outputs, ParamValues, Params, State, N_OUTPUT_STATES, PARAM_SPECS,
+    self, Inputs, Outputs, ParamValues, Params, State, N_INPUTS, N_OUTPUT_STATES, PARAM_SPECS,
 };
 use fmi_core::{ModelError, Phase, ValueReference};
 use fmi_md::vars::{Bound, Causality, VarType, Variability, VariableInfo};
@@ -64,12 +64,14 @@ impl Valve {
     pub(super) fn real(&self, vr: ValueReference) -> Result<f64, ModelError> {
         let (v, bound) = lookup(vr, VarType::Real)?;
         match bound {
+            // A state that is an output (P, ..., vy): no flows needed.
+            Bound::Output(i) if i < N_OUTPUT_STATES => Ok(self.current_state()?[i]),
             Bound::Output(i) => {
                 let (x, q) = self.state_and_flows()?;
                 Ok(output_value(i, &x, &q))
             }
             // A state that is a local variable (z).
-            Bound::State(i) => Ok(self.state_and_flows()?.0[i]),
+            Bound::State(i) => Ok(self.current_state()?[i]),
             Bound::Input(i) => Ok(self.current_inputs().to_array()[i]),
             // `yo` before initialisation: solved for the parameters set so far.
             Bound::Param(i) if v.causality == Causality::CalculatedParameter => {
@@ -138,6 +140,45 @@ impl Valve {
             if let Err(e) = u.validate() {
                 return Some(Err((k, ModelError::error(e.to_string()))));
             }
+        }
+        Some(Ok(()))
+    }
+
+    /// [`fmi_core::FmiModel::set_reals_at_once`] for a set of distinct inputs
+    /// during a Co-Simulation run, outside a step: the inputs after each value
+    /// checked in turn as [`Self::set_input`] checks them, then given to the
+    /// integrator once (one jump test, one rewind) instead of once per value.
+    /// Anything else is left to the value-by-value set.
+    pub(super) fn set_inputs_at_once(
+        &mut self,
+        vr: &[ValueReference],
+        values: &[f64],
+    ) -> Option<Result<(), (usize, ModelError)>> {
+        if self.in_step || vr.len() > N_INPUTS {
+            return None;
+        }
+        let Run::CoSimulation(sim) = &mut self.run else {
+            return None;
+        };
+        let (mut u, mut du) = (sim.inputs(), sim.input_slopes());
+        let mut seen = [false; N_INPUTS];
+        for (k, (&r, &value)) in vr.iter().zip(values).enumerate() {
+            let Ok((_, Bound::Input(i))) = lookup(r, VarType::Real) else {
+                return None;
+            };
+            if seen[i] || !value.is_finite() {
+                return None;
+            }
+            seen[i] = true;
+            u = with_input(u, i, value);
+            du = with_input(du, i, 0.0);
+            if let Err(e) = u.validate() {
+                return Some(Err((k, ModelError::error(e.to_string()))));
+            }
+        }
+        sim.set_inputs(u);
+        if du != NO_SLOPE {
+            sim.set_input_slopes(du);
         }
         Some(Ok(()))
     }

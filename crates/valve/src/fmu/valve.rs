@@ -194,6 +194,16 @@ impl Valve {
         }
     }
 
+    /// The state now: of the run, or before initialisation the initial state
+    /// (what [`Self::state_and_flows`] gives, without computing the flows).
+    pub(super) fn current_state(&self) -> Result<State, ModelError> {
+        match &self.run {
+            Run::ModelExchange(m) => Ok(m.x),
+            Run::CoSimulation(sim) => Ok(*sim.state()),
+            Run::Setup(_) => self.initial_state(&self.checked_params()?),
+        }
+    }
+
     /// The state and flows now: of the run, or before initialisation those of
     /// the initial state (the FMI initial unknowns).
     pub(super) fn state_and_flows(&self) -> Result<(State, Outputs), ModelError> {
