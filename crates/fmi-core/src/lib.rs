@@ -18,5 +18,5 @@ pub mod text;
 
 pub use model::{
     check_experiment, needs_copy, no_precheck, not_at_once, FmiModel, IntermediateAccess,
-    ModelError, Phase, Severity, StepControl, ValueReference,
+    ModelError, MultiSet, Phase, Severity, StepControl, ValueReference,
 };

@@ -154,12 +154,7 @@ pub trait FmiModel: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// with the error `set_real` of value `i` would return after the ones before it,
     /// `None` when the model cannot tell without setting them (the layer then sets
     /// them on a copy).
-    fn precheck_reals(
-        &self,
-        _vr: &[ValueReference],
-        _values: &[f64],
-        _phase: Phase,
-    ) -> Option<Result<(), (usize, ModelError)>> {
+    fn precheck_reals(&self, _vr: &[ValueReference], _values: &[f64], _phase: Phase) -> MultiSet {
         None
     }
     /// A multi-value set of Reals applied as a whole, where the model can do
@@ -173,7 +168,7 @@ pub trait FmiModel: Clone + Serialize + DeserializeOwned + Send + 'static {
         _vr: &[ValueReference],
         _values: &[f64],
         _phase: Phase,
-    ) -> Option<Result<(), (usize, ModelError)>> {
+    ) -> MultiSet {
         None
     }
     /// A warning that the last successful call left for the host (e.g. a value
@@ -399,7 +394,7 @@ pub trait FmiModel: Clone + Serialize + DeserializeOwned + Send + 'static {
 /// or the precheck vouches), `Err((i, e))` when value `i` is refused.
 pub fn needs_copy(
     n: usize,
-    precheck: impl FnOnce() -> Option<Result<(), (usize, ModelError)>>,
+    precheck: impl FnOnce() -> MultiSet,
 ) -> Result<bool, (usize, ModelError)> {
     if n <= 1 {
         return Ok(false);
@@ -411,22 +406,18 @@ pub fn needs_copy(
     }
 }
 
+/// What a model says of a multi-value set that it checks
+/// ([`FmiModel::precheck_reals`]) or takes at once ([`FmiModel::set_reals_at_once`]):
+/// `None`, it leaves the set to the layer; `Some(Ok(()))`, vouched for or done;
+/// `Some(Err((i, e)))`, value `i` refused with `e`.
+pub type MultiSet = Option<Result<(), (usize, ModelError)>>;
+
 /// The set at once of the value types that are always set value by value.
-pub fn not_at_once<M, T>(
-    _: &mut M,
-    _: &[ValueReference],
-    _: &[T],
-    _: Phase,
-) -> Option<Result<(), (usize, ModelError)>> {
+pub fn not_at_once<M, T>(_: &mut M, _: &[ValueReference], _: &[T], _: Phase) -> MultiSet {
     None
 }
 
 /// The precheck of the value types whose multi-value sets always go through a copy.
-pub fn no_precheck<M, T>(
-    _: &M,
-    _: &[ValueReference],
-    _: &[T],
-    _: Phase,
-) -> Option<Result<(), (usize, ModelError)>> {
+pub fn no_precheck<M, T>(_: &M, _: &[ValueReference], _: &[T], _: Phase) -> MultiSet {
     None
 }

@@ -6,7 +6,7 @@
 use super::Core;
 use crate::failure::{need_len, CallResult, Failure};
 use crate::standard::{Standard, Status};
-use fmi_core::{FmiModel, ModelError, Phase, ValueReference};
+use fmi_core::{FmiModel, ModelError, MultiSet, Phase, ValueReference};
 use std::ffi::CString;
 
 impl<S: Standard, M: FmiModel> Core<S, M> {
@@ -37,13 +37,8 @@ impl<S: Standard, M: FmiModel> Core<S, M> {
         vr: &[ValueReference],
         values: &[T],
         set: impl Fn(&mut M, ValueReference, T, Phase) -> Result<(), ModelError>,
-        precheck: impl Fn(&M, &[ValueReference], &[T], Phase) -> Option<Result<(), (usize, ModelError)>>,
-        at_once: impl Fn(
-            &mut M,
-            &[ValueReference],
-            &[T],
-            Phase,
-        ) -> Option<Result<(), (usize, ModelError)>>,
+        precheck: impl Fn(&M, &[ValueReference], &[T], Phase) -> MultiSet,
+        at_once: impl Fn(&mut M, &[ValueReference], &[T], Phase) -> MultiSet,
     ) -> CallResult<S::Status> {
         need_len::<S>(S::VALUES, values.len(), vr.len())?;
         let ph = S::phase(self.state);

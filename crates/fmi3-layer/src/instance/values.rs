@@ -10,7 +10,7 @@
 //! set requested).
 
 use super::*;
-use fmi_core::IntermediateAccess;
+use fmi_core::{IntermediateAccess, MultiSet};
 
 /// The error for a value reference of a type this layer's models do not have.
 fn no_variables(ty: &str, vr: ValueReference) -> ModelError {
@@ -100,13 +100,8 @@ impl<M: FmiModel> Instance<M> {
         vr: &[ValueReference],
         values: &[T],
         set: impl Fn(&mut M, ValueReference, T, Phase) -> Result<(), ModelError>,
-        precheck: impl Fn(&M, &[ValueReference], &[T], Phase) -> Option<Result<(), (usize, ModelError)>>,
-        at_once: impl Fn(
-            &mut M,
-            &[ValueReference],
-            &[T],
-            Phase,
-        ) -> Option<Result<(), (usize, ModelError)>>,
+        precheck: impl Fn(&M, &[ValueReference], &[T], Phase) -> MultiSet,
+        at_once: impl Fn(&mut M, &[ValueReference], &[T], Phase) -> MultiSet,
     ) -> CallResult {
         need_len("values", values.len(), vr.len())?;
         let access = self.access();

@@ -11,7 +11,9 @@ use super::valve::{InitialCache, Interface, Run, Valve, NO_SLOPE};
 use super::{adjoint, intermediate};
 use crate::model::{self, Inputs, ParamValues};
 use crate::simulator::ValveSim;
-use fmi_core::{FmiModel, IntermediateAccess, ModelError, Phase, StepControl, ValueReference};
+use fmi_core::{
+    FmiModel, IntermediateAccess, ModelError, MultiSet, Phase, StepControl, ValueReference,
+};
 use fmi_md::vars::VarType;
 
 impl Valve {
@@ -128,12 +130,7 @@ impl FmiModel for Valve {
         self.set_real_value(vr, value, phase)
     }
 
-    fn precheck_reals(
-        &self,
-        vr: &[ValueReference],
-        values: &[f64],
-        _phase: Phase,
-    ) -> Option<Result<(), (usize, ModelError)>> {
+    fn precheck_reals(&self, vr: &[ValueReference], values: &[f64], _phase: Phase) -> MultiSet {
         self.precheck_inputs(vr, values)
     }
 
@@ -142,7 +139,7 @@ impl FmiModel for Valve {
         vr: &[ValueReference],
         values: &[f64],
         _phase: Phase,
-    ) -> Option<Result<(), (usize, ModelError)>> {
+    ) -> MultiSet {
         self.set_inputs_at_once(vr, values)
     }
 

@@ -9,7 +9,7 @@ use crate::datasheet::set_pressure;
 use crate::model::{
     self, Inputs, Outputs, ParamValues, Params, State, N_INPUTS, N_OUTPUT_STATES, PARAM_SPECS,
 };
-use fmi_core::{ModelError, Phase, ValueReference};
+use fmi_core::{ModelError, MultiSet, Phase, ValueReference};
 use fmi_md::vars::{Bound, Causality, VarType, Variability, VariableInfo};
 
 fn type_name(t: VarType) -> &'static str {
@@ -120,11 +120,7 @@ impl Valve {
     /// a copy of the inputs, with the checks of [`Self::set_input`] (the only way it
     /// fails). Anything else (a parameter, an output, a non-finite value) is left to
     /// the layer's copy of the model.
-    pub(super) fn precheck_inputs(
-        &self,
-        vr: &[ValueReference],
-        values: &[f64],
-    ) -> Option<Result<(), (usize, ModelError)>> {
+    pub(super) fn precheck_inputs(&self, vr: &[ValueReference], values: &[f64]) -> MultiSet {
         if let Some(refused) = self.precheck_setting(vr, values) {
             return Some(Err(refused));
         }
@@ -149,11 +145,7 @@ impl Valve {
     /// checked in turn as [`Self::set_input`] checks them, then given to the
     /// integrator once (one jump test, one rewind) instead of once per value.
     /// Anything else is left to the value-by-value set.
-    pub(super) fn set_inputs_at_once(
-        &mut self,
-        vr: &[ValueReference],
-        values: &[f64],
-    ) -> Option<Result<(), (usize, ModelError)>> {
+    pub(super) fn set_inputs_at_once(&mut self, vr: &[ValueReference], values: &[f64]) -> MultiSet {
         if self.in_step || vr.len() > N_INPUTS {
             return None;
         }
