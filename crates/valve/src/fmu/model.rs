@@ -264,11 +264,8 @@ impl FmiModel for Valve {
     fn set_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
         // One pass without an early exit (the common case: all finite), then
         // the first bad element for the message.
-        let finite = x.iter().fold(true, |all, v| all & v.is_finite());
-        if let Some(i) = (!finite)
-            .then(|| x.iter().position(|v| !v.is_finite()))
-            .flatten()
-        {
+        if !x.iter().fold(true, |all, v| all & v.is_finite()) {
+            let i = x.iter().position(|v| !v.is_finite()).unwrap_or(0);
             return Err(ModelError::error(format!(
                 "x[{i}] (`{}`) = {}: must be finite",
                 model::STATE_NAMES[i],

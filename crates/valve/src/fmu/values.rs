@@ -52,6 +52,31 @@ pub(super) fn output_value(i: usize, x: &State, q: &Outputs) -> f64 {
     }
 }
 
+/// The inputs `u` after each value of a multi-value set in turn, each checked as
+/// [`Valve::set_input`] checks it, and how many values the set gives each input.
+/// `None`: a value that is not an input or not finite (left to the
+/// value-by-value set); `Some(Err((k, e)))`: value `k` refused with `e`.
+fn inputs_after(mut u: Inputs, vr: &[ValueReference], values: &[f64]) -> Option<InputsAfter> {
+    let mut times = [0; N_INPUTS];
+    for (k, (&r, &value)) in vr.iter().zip(values).enumerate() {
+        let Ok((_, Bound::Input(i))) = lookup(r, VarType::Real) else {
+            return None;
+        };
+        if !value.is_finite() {
+            return None;
+        }
+        times[i] += 1;
+        u = with_input(u, i, value);
+        if let Err(e) = u.validate() {
+            return Some(Err((k, ModelError::error(e.to_string()))));
+        }
+    }
+    Some(Ok((u, times)))
+}
+
+/// What [`inputs_after`] finds of a set it checks.
+type InputsAfter = Result<(Inputs, [usize; N_INPUTS]), (usize, ModelError)>;
+
 /// `u` with input `i` (of the input table) replaced by `value`.
 fn with_input(u: Inputs, i: usize, value: f64) -> Inputs {
     let mut a = u.to_array();
@@ -124,20 +149,7 @@ impl Valve {
         if let Some(refused) = self.precheck_setting(vr, values) {
             return Some(Err(refused));
         }
-        let mut u = self.current_inputs();
-        for (k, (&r, &value)) in vr.iter().zip(values).enumerate() {
-            let Ok((_, Bound::Input(i))) = lookup(r, VarType::Real) else {
-                return None;
-            };
-            if !value.is_finite() {
-                return None;
-            }
-            u = with_input(u, i, value);
-            if let Err(e) = u.validate() {
-                return Some(Err((k, ModelError::error(e.to_string()))));
-            }
-        }
-        Some(Ok(()))
+        Some(inputs_after(self.current_inputs(), vr, values)?.map(|_| ()))
     }
 
     /// [`fmi_core::FmiModel::set_reals_at_once`] for a set of distinct inputs
@@ -146,28 +158,23 @@ impl Valve {
     /// integrator once (one jump test, one rewind) instead of once per value.
     /// Anything else is left to the value-by-value set.
     pub(super) fn set_inputs_at_once(&mut self, vr: &[ValueReference], values: &[f64]) -> MultiSet {
-        if self.in_step || vr.len() > N_INPUTS {
+        if self.in_step {
             return None;
         }
         let Run::CoSimulation(sim) = &mut self.run else {
             return None;
         };
-        let (mut u, mut du) = (sim.inputs(), sim.input_slopes());
-        let mut seen = [false; N_INPUTS];
-        for (k, (&r, &value)) in vr.iter().zip(values).enumerate() {
-            let Ok((_, Bound::Input(i))) = lookup(r, VarType::Real) else {
-                return None;
-            };
-            if seen[i] || !value.is_finite() {
-                return None;
-            }
-            seen[i] = true;
-            u = with_input(u, i, value);
-            du = with_input(du, i, 0.0);
-            if let Err(e) = u.validate() {
-                return Some(Err((k, ModelError::error(e.to_string()))));
-            }
+        let (u, times) = match inputs_after(sim.inputs(), vr, values)? {
+            Ok(after) => after,
+            Err(refused) => return Some(Err(refused)),
+        };
+        if times.iter().any(|&n| n > 1) {
+            return None;
         }
+        // A set value is held: its slope ends; the others keep theirs.
+        let du = (0..N_INPUTS)
+            .filter(|&i| times[i] > 0)
+            .fold(sim.input_slopes(), |du, i| with_input(du, i, 0.0));
         sim.set_inputs(u);
         if du != NO_SLOPE {
             sim.set_input_slopes(du);
